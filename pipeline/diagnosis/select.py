@@ -96,11 +96,13 @@ def mean_rms(metrics: dict, window: str = "span") -> float:
 
 
 def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_out, objective: Objective,
-          rate_hz: float, noise_n: float, max_evaluations: int = REFIT_EVALUATIONS) -> dict:
+          rate_hz: float, noise_n: float, shifts: dict | None = None,
+          max_evaluations: int = REFIT_EVALUATIONS) -> dict:
     """The base (fitted ModelParameters) plus the extensions ``names`` refitted and scored.
 
     probes: name -> the probe record (values of the best shape, size_factor); base_free,
-    priors: the fit stage's FreeParameters and Priors (without time shifts)."""
+    priors: the fit stage's FreeParameters and Priors (without time shifts); shifts: the base's
+    fitted time shifts (trial name -> s), where the refit starts them."""
     mapping = base.to_mapping()
     starts = {}
     for name in names:
@@ -121,7 +123,7 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
         start = clip_start(added, params)
         from dataclasses import replace
         added = [replace(p, start=start[p.address]) for p in added]
-        free = list(base_free) + added + time_shift_parameters(fit_trials)
+        free = list(base_free) + added + time_shift_parameters(fit_trials, starts=shifts)
         result = fit(params, free=free, trials=fit_trials,
                      objective=Objective(grf_windows=objective.grf_windows, grf_unit_fraction=objective.grf_unit_fraction,
                                          angle_tolerance_deg=objective.angle_tolerance_deg, priors=tuple(priors),

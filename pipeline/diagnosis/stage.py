@@ -26,7 +26,7 @@ from pipeline.diagnosis.finding import finding
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
-from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_rms, refit
+from pipeline.diagnosis.select import SHIFT_EVALUATIONS, bic, grf_errors_n, held_out_metrics, mean_rms, refit
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import Objective, time_shift_parameters
@@ -85,8 +85,14 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
                           priors=tuple(priors if has_angles else coupling_priors))
     if not has_angles:
         free, priors = coupling_free, coupling_priors
-    base_fit = fit(fitted, free=free + time_shift_parameters(chosen), trials=chosen, objective=objective,
-                   max_evaluations=max_evaluations)
+    # the fit trials' shifts first, the model fixed (the fitted parameters do not carry them), so that
+    # the span's refit starts aligned (pipeline.fit.problem.time_shift_parameters)
+    aligned = fit(fitted, free=time_shift_parameters(chosen), trials=chosen,
+                  objective=Objective(grf_windows=objective.grf_windows, grf_unit_fraction=objective.grf_unit_fraction),
+                  max_evaluations=SHIFT_EVALUATIONS)
+    starts = {t.name: float(aligned.values[f"time_shift_s.{t.name}"]) for t in chosen}
+    base_fit = fit(fitted, free=free + time_shift_parameters(chosen, starts=starts), trials=chosen,
+                   objective=objective, max_evaluations=max_evaluations)
     shifts = {t.name: float(base_fit.values.get(f"time_shift_s.{t.name}", 0.0)) for t in chosen}
     rate = OUTPUT_OVERSAMPLING / min(t.sample_interval_s for t in trials)
     return Context(apriori, base_fit.params, chosen, held_out, objective, free, list(priors), base_fit, shifts,
@@ -144,7 +150,7 @@ def rank(context: Context) -> dict:
 def _candidate(context: Context, ranking: dict, names: list) -> dict:
     probes = {r["name"]: r for r in ranking["ranked"]}
     result = refit(context.base, names, probes=probes, base_free=context.free, priors=context.priors,
-                   fit_trials=context.fit_trials, held_out=context.held_out, objective=context.objective,
+                   fit_trials=context.fit_trials, shifts=context.shifts, held_out=context.held_out, objective=context.objective,
                    rate_hz=context.rate_hz, noise_n=ranking["noise"]["plate_noise_n"])
     summary = _summary(result["held_out"])
     base = ranking["base"]

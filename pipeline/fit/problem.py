@@ -150,7 +150,19 @@ class Objective:
         return max([end for _, end, _ in self.grf_windows], default=0.0)
 
 
-def time_shift_parameters(trials, /) -> list[FreeParameter]:
-    """One bounded time-shift nuisance per trial: [0, one plate sample] [s]."""
-    return [FreeParameter(f"{TIME_SHIFT}.{t.name}", 0.0, t.sample_interval_s, scale=LINEAR, stage="nuisance")
-            for t in trials]
+def time_shift_parameters(trials, /, *, starts: Mapping | None = None) -> list[FreeParameter]:
+    """One bounded time-shift nuisance per trial: [0, one plate sample] [s], started at
+    ``starts[trial name]`` where given (a shift fitted before), else at 0 s.
+
+    A fit that follows another should start from its shift: the shift is no model address, so
+    the fitted parameters do not carry it, and a shift restarted at 0 s misaligns the impact by
+    up to a sample (at the impact's slope, several % of the peak GRF per sample), so that the
+    first steps of the trust region move the model's parameters to make up for the clock."""
+    starts = starts or {}
+    out = []
+    for t in trials:
+        start = starts.get(t.name)
+        start = None if start is None else min(max(float(start), 0.0), t.sample_interval_s)
+        out.append(FreeParameter(f"{TIME_SHIFT}.{t.name}", 0.0, t.sample_interval_s, scale=LINEAR,
+                                 stage="nuisance", start=start))
+    return out

@@ -38,13 +38,13 @@ coupling starting values and the heel-pad values of the subject model.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from model import parameter_value
 from pipeline.fit.engine import fit
-from pipeline.fit.problem import LINEAR, LOG, FreeParameter, Objective, Prior, time_shift_parameters
+from pipeline.fit.problem import LINEAR, LOG, TIME_SHIFT, FreeParameter, Objective, Prior, time_shift_parameters
 from pipeline.fit.residuals import angle_residuals
 
 
@@ -139,6 +139,19 @@ def coupling_parameters(params, trials, options: StagedOptions):
     return free + time_shift_parameters(trials), priors
 
 
+def shifts_started(free, shifts: dict) -> list:
+    """``free`` with each time shift started at its value in ``shifts`` (trial name -> s), when there."""
+    out = []
+    for p in free:
+        trial = p.address.split(".", 1)[1] if p.is_time_shift else None
+        out.append(replace(p, start=min(max(shifts[trial], p.lower), p.upper)) if trial in shifts else p)
+    return out
+
+
+def _fitted_shifts(result) -> dict:
+    return {a.split(".", 1)[1]: float(v) for a, v in result.values.items() if a.startswith(TIME_SHIFT + ".")}
+
+
 def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions(), progress=None) -> StagedFit:
     """The seed's identification on one landing trial (TrialData with its
     touchdown state, GRF and angles at 40 ms). Returns the final parameters
@@ -154,7 +167,7 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
     torque_objective = Objective(angle_tolerance_deg=options.angle_tolerance_deg, priors=tuple(torque_priors))
     coupling_objective = Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction,
                                    priors=tuple(coupling_priors))
-    current, best = params, None
+    current, best, shifts = params, None, {}
     for round_number in range(1, options.max_rounds + 1):
         stage = {"torque": None}
         if fit_trial.angles_deg:
@@ -163,9 +176,11 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
                                   max_evaluations=options.max_evaluations, progress=say)
             current = stage["torque"].params
         say(f"round {round_number}, couplings and heel pad: {len(coupling_free)} parameters")
-        stage["coupling"] = fit(current, free=coupling_free, trials=[fit_trial], objective=coupling_objective,
-                                max_evaluations=options.max_evaluations, progress=say)
+        # each stage starts from the time shift the one before found (problem.time_shift_parameters)
+        stage["coupling"] = fit(current, free=shifts_started(coupling_free, shifts), trials=[fit_trial],
+                                objective=coupling_objective, max_evaluations=options.max_evaluations, progress=say)
         current = stage["coupling"].params
+        shifts = _fitted_shifts(stage["coupling"])
         out.rounds.append(stage)
         if not fit_trial.angles_deg:
             out.stop_reason = "no angle targets: one round (couplings and heel pad only)"
@@ -189,6 +204,7 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
             break
         out.stop_reason = f"{options.max_rounds} rounds (worst angle miss {worst:.2f} deg)"
     current = best["coupling"].params
+    shifts = _fitted_shifts(best["coupling"])
     out.best_round = out.rounds.index(best)
     out.priors = list(coupling_priors)
     if options.joint_refinement and fit_trial.angles_deg:
@@ -196,8 +212,8 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
         objective = Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction,
                               angle_tolerance_deg=options.angle_tolerance_deg,
                               priors=tuple(torque_priors + coupling_priors))
-        out.joint = fit(current, free=torque_free + coupling_free, trials=[fit_trial], objective=objective,
-                        max_evaluations=options.max_evaluations, progress=say)
+        out.joint = fit(current, free=torque_free + shifts_started(coupling_free, shifts), trials=[fit_trial],
+                        objective=objective, max_evaluations=options.max_evaluations, progress=say)
         current = out.joint.params
         out.priors = torque_priors + coupling_priors
     out.params = current
