@@ -228,3 +228,31 @@ def test_late_peak_finding_in_words():
     assert "agrees" in finding["finding"] and "90 %" in finding["finding"]
     table.loc[2, "grf_80ms_change_percent_plus20"] = -30.0
     assert not late_peak_finding(table)["agrees_with_seed"]
+
+
+def test_a_second_rider_on_a_bone_is_not_taken_for_its_soft_tissue(seed):
+    """The viscera (8 kg) ride on the trunk beside the trunk's soft tissue (the heaviest rider): the
+    segment's soft-tissue angle is the soft tissue's, never the viscera's (which once overwrote it,
+    holding the viscera to the trunk's measured angle in every fit)."""
+    from model.library import EXTENSIONS
+    from model import parse_parameters
+
+    with_viscera = parse_parameters(EXTENSIONS["viscera"].apply(seed.to_mapping(), mass_kg=8.0, frequency_hz=6.0))
+    table = simulate(with_viscera, duration_s=0.06, output_rate_hz=4800.0).table
+    angles = segment_angles_deg(table, with_viscera, 0.040)
+    soft = float(np.degrees(np.interp(0.040, table["time_from_touchdown_s"], table["angle_trunk_soft_rad"])))
+    viscera = float(np.degrees(np.interp(0.040, table["time_from_touchdown_s"], table["angle_viscera_rad"])))
+    assert angles[("trunk", "soft")] == pytest.approx(((soft + 180.0) % 360.0) - 180.0, abs=1e-9)
+    assert abs(((viscera - soft + 180.0) % 360.0) - 180.0) > 1.0        # the two differ: the test can tell
+    assert sorted(angles) == sorted(segment_angles_deg(table, seed, 0.040))   # no extra (segment, kind)
+
+
+def test_a_time_shift_starts_where_a_previous_fit_left_it():
+    """The shift is no model address, so a fit that follows another is told where to start it;
+    outside [0, one sample] it is clipped to the bound."""
+    from pipeline.fit.problem import time_shift_parameters
+
+    trials = [TrialData(name, {}, np.arange(3.0), np.ones(3), sample_interval_s=1.0 / RATE_HZ) for name in ("a", "b")]
+    started = time_shift_parameters(trials, starts={"a": 0.0005, "b": 0.01})
+    assert [p.start for p in started] == [0.0005, pytest.approx(1.0 / RATE_HZ)]
+    assert [p.start for p in time_shift_parameters(trials)] == [None, None]
