@@ -1,6 +1,7 @@
-"""Why a visceral mass of S01's kind is not found: the same case (the scored
-suite's E01 seed) without nuisance and with 0.5 N plate noise, fitted as a
-subject is, three ways.
+"""What a visceral mass of S01's kind leaves in the GRF and whether the fit
+recovers it: the scored suite's E01 seed without nuisance and with 0.5 N
+plate noise, fitted as a subject is, three ways. (It found the rider-angle
+bug: docs/diagnosis.md, "Weak or missing".)
 
 1. the base (no viscera): staged fit, then the diagnosis span's refit;
 2. the base plus viscera at the truth's own values, fitted the same way from
@@ -14,7 +15,7 @@ peak]; and, for scale, the base with no viscera in the truth.
 
     python -m benchmarks.diagnosis.viscera_limit            # about 2 minutes
 
-Findings are in docs/diagnosis.md ("Weak or missing").
+Its table, before and after the fix, is in docs/diagnosis.md ("Weak or missing").
 """
 from __future__ import annotations
 
