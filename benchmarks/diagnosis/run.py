@@ -6,10 +6,15 @@ calibrated thresholds). Answer keys are written beside, for the scorer only.
 
     python -m benchmarks.diagnosis.run calibration --out /tmp/diag [--quick]
     python -m benchmarks.diagnosis.run scored --out /tmp/diag [--quick] [--jobs 2]
+
+A rerun into the same folder resumes: cases stored by the same code (its fingerprint, in each
+record) are kept, cases stored by other code are run again.
 """
 from __future__ import annotations
 
 import argparse
+import hashlib
+import json
 import time
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -19,6 +24,7 @@ import yaml
 from pipeline.adapters import files
 
 HERE = Path(__file__).resolve().parent
+ROOT = HERE.parents[1]
 
 
 def suite_cases(which: str, *, quick: bool = False) -> list[dict]:
@@ -50,6 +56,26 @@ def suite_cases(which: str, *, quick: bool = False) -> list[dict]:
     return cases
 
 
+def code_fingerprint() -> str:
+    """A hash of the code a case's record depends on (the model, the pipeline, this benchmark and its
+    suite): a stored record made by other code is run again, not resumed."""
+    digest = hashlib.sha256()
+    for folder in ("model", "pipeline", "benchmarks/diagnosis"):
+        for path in sorted((ROOT / folder).rglob("*")):
+            if path.suffix in (".py", ".yaml") and path.name != "calibration.yaml":
+                digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()[:16]
+
+
+def _resumable(target: Path, fingerprint: str) -> bool:
+    if not target.exists():
+        return False
+    try:
+        return json.loads(target.read_text()).get("code") == fingerprint
+    except ValueError:
+        return False
+
+
 def run_case(spec: dict) -> dict:
     """Build the case, fit its base as the fit stage does, run every diagnosis job; timings [s]."""
     from benchmarks.diagnosis.cases import build_case
@@ -68,7 +94,8 @@ def run_case(spec: dict) -> dict:
     done = time.perf_counter()
     strip = lambda c: {k: v for k, v in c.items() if k != "params"}      # noqa: E731
     return {"spec": spec, "answer": case.answer, "ranking": ranking, "singles": [strip(s) for s in singles],
-            "pair": strip(pair), "seconds": {"base_fit": fitted - started, "diagnosis": done - fitted}}
+            "pair": strip(pair), "seconds": {"base_fit": fitted - started, "diagnosis": done - fitted},
+            "code": code_fingerprint()}
 
 
 def _run_and_write(spec: dict, target: Path) -> str:
@@ -90,9 +117,15 @@ def main(argv=None) -> int:
         parser.error(f"--jobs: expected a whole number of at least 1, got {args.jobs}")
     out = Path(args.out) / args.suite
     out.mkdir(parents=True, exist_ok=True)
-    # a case already written is kept, so an interrupted run resumes where it stopped
-    pending = [(spec, out / f"{spec['name']}.json") for spec in suite_cases(args.suite, quick=args.quick)
-               if (not args.only or spec["name"] in args.only) and not (out / f"{spec['name']}.json").exists()]
+    # a case already written by the same code is kept, so an interrupted run resumes where it stopped;
+    # one written by other code (an earlier version in the same folder) is run again
+    fingerprint = code_fingerprint()
+    chosen = [(spec, out / f"{spec['name']}.json") for spec in suite_cases(args.suite, quick=args.quick)
+              if not args.only or spec["name"] in args.only]
+    pending = [(spec, target) for spec, target in chosen if not _resumable(target, fingerprint)]
+    stale = sum(target.exists() for _, target in pending)
+    if stale:
+        print(f"{out}: {stale} stored case(s) made by other code are run again", flush=True)
     if args.jobs == 1:
         for spec, target in pending:
             print(_run_and_write(spec, target), flush=True)
