@@ -74,3 +74,15 @@ def test_a_long_address_breaks_after_a_separator_not_mid_word():
     # a digest has no separator: cut where it must, nothing lost
     digest = "0123456789abcdef" * 4
     assert "".join(wrap(digest, width_in=width, size_pt=7.0)) == digest
+
+
+def test_a_rider_mass_the_refit_did_not_fit_is_said_so():
+    chosen = {"names": ["viscera"], "values": {"viscera": {"mass_kg": 13.5, "frequency_hz": 2.8, "damping_ratio": 0.04}},
+              "rms_percent": 0.7, "rms_late_percent": 0.7, "peak_percent": -0.6, "delta_bic": -5.0}
+    verdict = {"verdict": "extension_found", "chosen": chosen, "partial": None}
+    mismatch = {"span_s": 0.2, "sign": 1, "peak_bw": 0.4, "start_s": 0.08, "end_s": 0.09, "held_out_rms_percent": 1.0,
+                "frequency_hz": None, "feature": None}
+    base = {"rms_percent": 1.0, "rms_late_percent": 1.1, "peak_percent": -1.0}
+    text = finding(verdict, mismatch, base, thresholds=THRESHOLDS)
+    assert "13.5 kg (the score test's estimate, not refitted)" in text
+    assert "2.8 Hz," in text and "not refitted" not in text.split("13.5 kg")[0]

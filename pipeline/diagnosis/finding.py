@@ -22,6 +22,11 @@ def feature_words(name: str) -> str:
     return name.replace("_", " ")
 
 
+# values the refit does not fit (pipeline/diagnosis/candidates.py: a rider's mass is set at the score
+# test's linearised estimate), said so beside the number
+NOT_REFITTED = {"viscera": ("mass_kg",), "arm_mass": ("mass_kg",)}
+
+
 def _values_text(name: str, values: dict) -> str:
     units = {"mass_kg": ("kg", 1, "{:.1f}"), "frequency_hz": ("Hz", 1, "{:.1f}"), "damping_ratio": ("damping ratio", 1, "{:.2f}"),
              "delay_s": ("ms delay", 1000, "{:.0f}"), "at_touchdown_fraction": ("at touchdown", 100, "{:.0f} %"),
@@ -40,6 +45,8 @@ def _values_text(name: str, values: dict) -> str:
             parts.append(f"{fmt.format(value * factor)} {unit}")
         else:
             parts.append(f"{fmt.format(value * factor)} {unit}")
+        if key in NOT_REFITTED.get(name, ()):
+            parts[-1] += " (the score test's estimate, not refitted)"
     return f"{name} ({', '.join(parts)})"
 
 
