@@ -38,7 +38,7 @@ coupling starting values and the heel-pad values of the subject model.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -139,15 +139,6 @@ def coupling_parameters(params, trials, options: StagedOptions):
     return free + time_shift_parameters(trials), priors
 
 
-def shifts_started(free, shifts: dict) -> list:
-    """``free`` with each time shift started at its value in ``shifts`` (trial name -> s), when there."""
-    out = []
-    for p in free:
-        trial = p.address.split(".", 1)[1] if p.is_time_shift else None
-        out.append(replace(p, start=min(max(shifts[trial], p.lower), p.upper)) if trial in shifts else p)
-    return out
-
-
 def _fitted_shifts(result) -> dict:
     return {a.split(".", 1)[1]: float(v) for a, v in result.values.items() if a.startswith(TIME_SHIFT + ".")}
 
@@ -163,7 +154,7 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
                             "torque generators kept at their starting values")
     # bounds and priors from the starting (a-priori) values, the same in every stage and round
     torque_free, torque_priors = torque_parameters(params, options)
-    coupling_free, coupling_priors = coupling_parameters(params, [fit_trial], options)
+    coupling_free, coupling_priors = coupling_parameters(params, [], options)    # the shift: below
     torque_objective = Objective(angle_tolerance_deg=options.angle_tolerance_deg, priors=tuple(torque_priors))
     coupling_objective = Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction,
                                    priors=tuple(coupling_priors))
@@ -177,7 +168,8 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
             current = stage["torque"].params
         say(f"round {round_number}, couplings and heel pad: {len(coupling_free)} parameters")
         # each stage starts from the time shift the one before found (problem.time_shift_parameters)
-        stage["coupling"] = fit(current, free=shifts_started(coupling_free, shifts), trials=[fit_trial],
+        stage["coupling"] = fit(current, free=coupling_free + time_shift_parameters([fit_trial], starts=shifts),
+                                trials=[fit_trial],
                                 objective=coupling_objective, max_evaluations=options.max_evaluations, progress=say)
         current = stage["coupling"].params
         shifts = _fitted_shifts(stage["coupling"])
@@ -212,7 +204,8 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
         objective = Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction,
                               angle_tolerance_deg=options.angle_tolerance_deg,
                               priors=tuple(torque_priors + coupling_priors))
-        out.joint = fit(current, free=torque_free + shifts_started(coupling_free, shifts), trials=[fit_trial],
+        out.joint = fit(current, free=torque_free + coupling_free + time_shift_parameters([fit_trial], starts=shifts),
+                        trials=[fit_trial],
                         objective=objective, max_evaluations=options.max_evaluations, progress=say)
         current = out.joint.params
         out.priors = torque_priors + coupling_priors
