@@ -91,6 +91,12 @@ class BodyPlan:
     def riders_of(self, bone: str) -> tuple:
         return tuple(name for name, body in self.bodies.items() if body.rides_on == bone)
 
+    def soft_tissue_of(self, bone: str) -> str | None:
+        """The bone's soft tissue: its heaviest rider (None without riders). Further riders
+        (viscera, arms: model/library/) are bodies of their own, not the segment's tissue."""
+        riders = self.riders_of(bone)
+        return max(riders, key=lambda name: self.bodies[name].mass_kg) if riders else None
+
     def point(self, name: str) -> tuple[str, tuple]:
         """(body, [along, transverse]) of a named point (names are unique)."""
         for body in self.bodies.values():

@@ -13,7 +13,7 @@ For each: the training cost on the fit trial (its GRF and angle part and the
 priors' part) and the held-out vertical-GRF RMS error over 0-200 ms [% of
 peak]; and, for scale, the base with no viscera in the truth.
 
-    python -m benchmarks.diagnosis.viscera_limit            # about 2 minutes
+    python -m benchmarks.diagnosis.viscera_limit            # about 30 s
 
 Its table, before and after the fix, is in docs/diagnosis.md ("Weak or missing").
 """
@@ -35,12 +35,9 @@ NOISE_N = 0.5
 
 def _cost_parts(result) -> dict:
     """0.5 |r|^2 of the fit's trials and of its priors."""
-    parts = {}
-    for key, value in result.residuals.items():
-        arrays = value.values() if isinstance(value, dict) else [value]
-        parts["priors" if key == "_priors" else "trials"] = parts.get("priors" if key == "_priors" else "trials", 0.0) \
-            + 0.5 * float(sum(a @ a for a in arrays))
-    return parts
+    priors = result.residuals["_priors"]
+    trials = [a for key, channels in result.residuals.items() if key != "_priors" for a in channels.values()]
+    return {"trials": 0.5 * float(sum(a @ a for a in trials)), "priors": 0.5 * float(priors @ priors)}
 
 
 def _row(label, context, result=None) -> str:

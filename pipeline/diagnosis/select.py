@@ -29,11 +29,8 @@ from pipeline.fit.engine import fit
 from pipeline.fit.metrics import grf_metrics
 from pipeline.fit.problem import Objective, time_shift_parameters
 from pipeline.fit.residuals import fit_columns, grf_residuals
+from pipeline.fit.staged import shift_only
 
-# A held-out trial's own time shift: the one-parameter engine fit needs up to about 30 evaluations to
-# reach its optimum from the lower bound (10 stopped at the start on a plate-dynamics case and tripled
-# the held-out error: measured on the benchmark's E14), so 40 as the fit stage's stages.
-SHIFT_EVALUATIONS = 40
 # residual evaluations of a candidate's refit (the fit stage allows 40 per stage; the refit starts at
 # the fitted base, so fewer suffice: docs/diagnosis.md, speed)
 REFIT_EVALUATIONS = 20
@@ -59,12 +56,8 @@ def held_out_metrics(params, trials, *, objective: Objective, rate_hz: float) ->
     span = objective.end_s
     out = {}
     for trial in trials:
-        shift_fit = fit(params, free=time_shift_parameters([trial]), trials=[trial],
-                        objective=Objective(grf_windows=objective.grf_windows,
-                                            grf_unit_fraction=objective.grf_unit_fraction,
-                                            variant=objective.variant),
-                        max_evaluations=SHIFT_EVALUATIONS)
-        shift = float(shift_fit.values[f"time_shift_s.{trial.name}"])
+        shift = shift_only(params, trial, grf_windows=objective.grf_windows,
+                           grf_unit_fraction=objective.grf_unit_fraction, variant=objective.variant)
         fine = simulate(params.with_initial(trial.initial), duration_s=span + 0.005, output_rate_hz=rate_hz)
         metrics = grf_metrics(fine.time_from_touchdown_s, fit_columns(fine)["grf_y_n"], trial.time_s,
                               trial.grf_y_n, shift_s=shift)

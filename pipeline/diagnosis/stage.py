@@ -26,11 +26,11 @@ from pipeline.diagnosis.finding import finding
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
-from pipeline.diagnosis.select import SHIFT_EVALUATIONS, bic, grf_errors_n, held_out_metrics, mean_rms, refit
+from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_rms, refit
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import Objective, time_shift_parameters
-from pipeline.fit.staged import StagedOptions, coupling_parameters, torque_parameters
+from pipeline.fit.staged import StagedOptions, coupling_parameters, shift_only, torque_parameters
 
 # Refits: the three best-scoring extensions (docs/diagnosis.md: on the calibration suite the true
 # extension ranked first or second by the score test; a third slot is margin) and one pair slot.
@@ -87,10 +87,8 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
         free, priors = coupling_free, coupling_priors
     # the fit trials' shifts first, the model fixed (the fitted parameters do not carry them), so that
     # the span's refit starts aligned (pipeline.fit.problem.time_shift_parameters)
-    aligned = fit(fitted, free=time_shift_parameters(chosen), trials=chosen,
-                  objective=Objective(grf_windows=objective.grf_windows, grf_unit_fraction=objective.grf_unit_fraction),
-                  max_evaluations=SHIFT_EVALUATIONS)
-    starts = {t.name: float(aligned.values[f"time_shift_s.{t.name}"]) for t in chosen}
+    starts = {t.name: shift_only(fitted, t, grf_windows=objective.grf_windows,
+                                 grf_unit_fraction=objective.grf_unit_fraction) for t in chosen}
     base_fit = fit(fitted, free=free + time_shift_parameters(chosen, starts=starts), trials=chosen,
                    objective=objective, max_evaluations=max_evaluations)
     shifts = {t.name: float(base_fit.values.get(f"time_shift_s.{t.name}", 0.0)) for t in chosen}

@@ -60,22 +60,17 @@ def grf_residuals(table, trial, *, shift_s: float, windows, unit_fraction: float
 def segment_angles_deg(table, params, at_s: float) -> dict:
     """Model angles [deg] at model time ``at_s``: {(segment, "bone"|"soft"): angle}.
 
-    A skeleton body carries its ``segment``; its heaviest rider is that
-    segment's soft tissue (as model/library/trunk_rider.py finds it). Other
-    riders on the same bone (viscera, arms) are no recorded segment's: their
-    angles are not measured, and taking one for the soft tissue would hold it
-    to the segment's measured angle."""
+    A skeleton body carries its ``segment``; its soft tissue
+    (``BodyPlan.soft_tissue_of``, the heaviest rider) is that segment's soft
+    tissue. Other riders on the same bone (viscera, arms) are no recorded
+    segment's: their angles are not measured, and taking one for the soft
+    tissue would hold it to the segment's measured angle."""
     model_t = np.asarray(table["time_from_touchdown_s"])
-    tissue = {}
-    for name, body in params.bodies.items():
-        bone = getattr(body, "rides_on", None)
-        if bone is not None and (bone not in tissue or body.mass_kg > params.bodies[tissue[bone]].mass_kg):
-            tissue[bone] = name
     out = {}
     for name, body in params.bodies.items():
         bone = params.bodies.get(getattr(body, "rides_on", None) or "")
         segment = getattr(bone if bone is not None else body, "segment", None)
-        if segment is None or (bone is not None and tissue[body.rides_on] != name):
+        if segment is None or (bone is not None and params.plan.soft_tissue_of(body.rides_on) != name):
             continue
         kind = "soft" if bone is not None else "bone"
         value = np.interp(at_s, model_t, np.asarray(table[f"angle_{name}_rad"]))

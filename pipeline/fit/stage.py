@@ -19,9 +19,9 @@ from pipeline.fit import sensitivity as sens
 from pipeline.fit.engine import fit
 from pipeline.fit.loads import table5
 from pipeline.fit.metrics import SEED_METRICS, grf_metrics
-from pipeline.fit.problem import Objective, TrialData, time_shift_parameters
+from pipeline.fit.problem import TrialData
 from pipeline.fit.residuals import segment_angles_deg, wrap_deg
-from pipeline.fit.staged import StagedOptions, staged_fit
+from pipeline.fit.staged import StagedOptions, shift_only, staged_fit
 from pipeline.fit.uncertainty import DEFAULT_REPLICATES, DEFAULT_SEED, bootstrap
 
 GRF_SPAN_S = 0.100          # the seed's first 100 ms
@@ -49,17 +49,6 @@ def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_tim
     angles = {k: float(v) for k, v in (angles_deg or {}).items() if v is not None and math.isfinite(v)}
     return TrialData(name, dict(initial), time_s[after], grf_n[after], angles, angle_time_s=float(angle_time_s),
                      sample_interval_s=interval)
-
-
-def _shift_only(params, trial, options: StagedOptions) -> float:
-    """A validation trial's own time shift (the nuisance alone, model fixed) [s].
-
-    40 evaluations, as the diagnosis's held-out shift: 10 could leave the shift at its start
-    (on a plate-dynamics benchmark case the held-out error then tripled)."""
-    result = fit(params, free=time_shift_parameters([trial]), trials=[trial],
-                 objective=Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction),
-                 max_evaluations=40)
-    return float(result.values[f"time_shift_s.{trial.name}"])
 
 
 def _stage_rows(staged) -> list[dict]:
@@ -143,7 +132,8 @@ def fit_subject(params, /, *, trials, fit_trial: str, touchdown_angles_deg=None,
     simulations, metrics, table2_rows = {}, {}, []
     for trial in trials:
         if trial.name not in shifts:
-            shifts[trial.name] = _shift_only(fitted, trial, options.staged)
+            shifts[trial.name] = shift_only(fitted, trial, grf_windows=options.staged.grf_windows,
+                                            grf_unit_fraction=options.staged.grf_unit_fraction)
         own = fitted.with_initial(trial.initial)
         simulations[trial.name] = {variant: simulate(own, variant=variant, duration_s=GRF_SPAN_S + 0.005,
                                                      output_rate_hz=1.0 / trial.sample_interval_s)

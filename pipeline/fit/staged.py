@@ -139,6 +139,21 @@ def coupling_parameters(params, trials, options: StagedOptions):
     return free + time_shift_parameters(trials), priors
 
 
+# A shift fitted alone (the model fixed) needs up to about 30 evaluations to reach its optimum from the
+# lower bound (10 stopped at the start on a plate-dynamics benchmark case and tripled its held-out
+# error: benchmarks/diagnosis, E14), so 40, as every stage of the fit.
+SHIFT_EVALUATIONS = 40
+
+
+def shift_only(params, trial, *, grf_windows, grf_unit_fraction: float, variant: str = "wobbling") -> float:
+    """A trial's own time shift [s], the model fixed: how the fit stage validates a trial, and
+    how a fit that follows another is aligned before it starts."""
+    result = fit(params, free=time_shift_parameters([trial]), trials=[trial],
+                 objective=Objective(grf_windows=grf_windows, grf_unit_fraction=grf_unit_fraction, variant=variant),
+                 max_evaluations=SHIFT_EVALUATIONS)
+    return float(result.values[f"{TIME_SHIFT}.{trial.name}"])
+
+
 def _fitted_shifts(result) -> dict:
     return {a.split(".", 1)[1]: float(v) for a, v in result.values.items() if a.startswith(TIME_SHIFT + ".")}
 
