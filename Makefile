@@ -1,22 +1,28 @@
 # The two commands of the README's Quick start, and what they need.
 #   make demo   runs the whole workflow on the embedded default subject
 #   make test   runs the test suite
-# Both create .venv (Python >= 3.11) and install the project into it first.
+# Both create .venv (Python >= 3.11) and install the project into it first, with
+# the versions pinned in constraints.txt (the reference environment).
+#   make test-latest   the same suite in .venv-latest, on the newest versions the
+#                      bounds in pyproject.toml allow (catches an upstream change early)
 
 PYTHON ?= python3
 VENV   := .venv
 BIN    := $(VENV)/bin
-STAMP  := $(VENV)/.installed-$(shell cksum pyproject.toml | cut -d' ' -f1)
+STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | cksum | cut -d' ' -f1)
+LATEST := .venv-latest
 
-.PHONY: demo test clean-processed lint
+.PHONY: demo test test-latest install clean-processed lint
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; assert sys.version_info >= (3, 11), "Python 3.11 or newer is needed"'
 	@test -x $(BIN)/python || $(PYTHON) -m venv $(VENV) || \
 	  { $(PYTHON) -m pip install --user virtualenv && $(PYTHON) -m virtualenv $(VENV); }
 	$(BIN)/python -m pip install --quiet --upgrade pip
-	$(BIN)/python -m pip install --quiet -e '.[test]'
+	$(BIN)/python -m pip install --quiet -c constraints.txt -e '.[test]'
 	@rm -f $(VENV)/.installed-* && touch $@
+
+install: $(STAMP)
 
 demo: $(STAMP)
 	$(BIN)/snakemake --cores 2
@@ -24,6 +30,16 @@ demo: $(STAMP)
 
 test: $(STAMP)
 	$(BIN)/python -m pytest
+
+# A fresh venv each time, so "latest" means the newest release today, not the day it was made.
+test-latest:
+	@$(PYTHON) -c 'import sys; assert sys.version_info >= (3, 11), "Python 3.11 or newer is needed"'
+	rm -rf $(LATEST)
+	$(PYTHON) -m venv $(LATEST)
+	$(LATEST)/bin/python -m pip install --quiet --upgrade pip
+	$(LATEST)/bin/python -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[test]'
+	$(LATEST)/bin/python -m pip freeze --exclude-editable
+	$(LATEST)/bin/python -m pytest
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint
