@@ -1,17 +1,67 @@
-"""The benchmark's resume rule: a stored case is kept only when the code that wrote it is the
-code running now (a folder reused across versions once mixed old records into a new score)."""
+"""The diagnosis benchmark's bookkeeping: records made by other code are never scored together (a
+folder reused across versions once mixed old records into a new score); case names never collide
+with a subject's; a subset's cases are the full suite's own (same names, same seeds), so its
+records are reused; seed ranges never overlap; the progress line's time left."""
 import json
 
-from benchmarks.diagnosis.run import _resumable, code_fingerprint
+import pytest
+
+from benchmarks.diagnosis.__main__ import progress_line
+from benchmarks.diagnosis.run import code_fingerprint
+from benchmarks.diagnosis.score import load_records
+from benchmarks.diagnosis.suite import all_cases, jobs, load
 
 
-def test_a_record_from_other_code_is_run_again(tmp_path):
+def _write(folder, case, arm, code):
+    path = folder / "cases" / case / f"{arm}.json"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    path.write_text(json.dumps({"code": code}))
+
+
+def test_records_from_two_versions_of_the_code_are_refused(tmp_path):
     now = code_fingerprint()
     assert now == code_fingerprint() and len(now) == 16
-    same, other, old, broken = (tmp_path / f"{n}.json" for n in ("same", "other", "old", "broken"))
-    same.write_text(json.dumps({"code": now}))
-    other.write_text(json.dumps({"code": "0" * 16}))
-    old.write_text(json.dumps({"spec": {}}))            # written before records carried the code
-    broken.write_text("{")
-    assert _resumable(same, now)
-    assert not any(_resumable(p, now) for p in (other, old, broken, tmp_path / "missing.json"))
+    _write(tmp_path, "dev-null-r01", "method", now)
+    _write(tmp_path, "dev-null-r01", "base", now)
+    assert set(load_records(tmp_path)["dev-null-r01"]) == {"method", "base"}
+    _write(tmp_path, "dev-null-r02", "method", "0" * 16)
+    with pytest.raises(SystemExit, match="2 versions of the code"):
+        load_records(tmp_path)
+
+
+def test_case_names_are_unique_and_never_a_subjects_name():
+    cases = all_cases()
+    assert not {"S01", "S02", "opencap-s5", "pain-challis-2006"} & set(cases)
+    assert all(name.split("-")[0] in ("cal", "dev", "fin") for name in cases)
+    seeds = [c["seed"] for c in cases.values()]
+    assert len(seeds) == len(set(seeds))            # no seed used twice, across kinds and ranges
+
+
+def test_seed_ranges_do_not_overlap():
+    ranges = {}
+    for case in all_cases().values():
+        ranges.setdefault(case["range"], []).append(case["seed"])
+    spans = sorted((min(s), max(s)) for s in ranges.values())
+    assert all(a[1] < b[0] for a, b in zip(spans, spans[1:]))
+
+
+def test_every_subset_is_made_of_the_full_suites_cases():
+    full = all_cases()
+    for name in load()["subsets"]:
+        for case_name, spec in all_cases(subset=name).items():
+            assert full[case_name]["seed"] == spec["seed"]
+            assert full[case_name].get("extension") == spec.get("extension")
+
+
+def test_every_case_with_an_effect_has_an_oracle_arm_and_the_nulls_do_not():
+    arms = {}
+    for case, arm in jobs(subset="quick", ranges=("development",)):
+        arms.setdefault(case, set()).add(arm)
+    assert all("method" in a and "oracle" in a for c, a in arms.items() if c.startswith("dev-sweep"))
+    assert all(a == {"method"} for c, a in arms.items() if c.startswith("dev-null"))
+    assert all(len(a) == 7 and "method" not in a for c, a in arms.items() if c.startswith("cal-null"))
+
+
+def test_progress_line_estimates_the_time_left_from_the_pace_so_far():
+    assert progress_line(0, 10, 5.0) == "[0/10] jobs done, 0:00:05 elapsed, unknown left"
+    assert progress_line(3, 12, 90.0) == "[3/12] jobs done, 0:01:30 elapsed, about 0:04:30 left"

@@ -2,7 +2,7 @@
 with nuisance, their own seeds: suite.yaml ``calibration``) and write them,
 with their provenance, to their one home, pipeline/diagnosis/calibration.yaml.
 
-    python -m benchmarks.diagnosis.run calibration --out DIR
+    python -m benchmarks.diagnosis --recalibrate --out DIR     (the calibration nulls' method arm)
     python -m benchmarks.diagnosis.calibrate DIR [--write]
 
 Statistics per null subject (docs/diagnosis.md, "Thresholds"):
@@ -114,7 +114,7 @@ def calibrate(records: list, *, quantile: float = QUANTILE) -> dict:
                               "method": per_extension.__doc__.split("\n\n", 1)[1].strip()},
             "decision_uses": "reduction_thresholds (per extension; reduction_threshold is the pooled one, kept "
                              "for comparison)",
-            "regenerate": "python -m benchmarks.diagnosis.run calibration --out DIR && "
+            "regenerate": "python -m benchmarks.diagnosis --recalibrate --out DIR && "
                           "python -m benchmarks.diagnosis.calibrate DIR --write",
             "null_values": rows,
         },
@@ -123,10 +123,13 @@ def calibrate(records: list, *, quantile: float = QUANTILE) -> dict:
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("folder", help="the --out folder of run.py (reads calibration/*.json)")
+    parser.add_argument("folder", help="the workflow's out folder (reads cases/cal-null-*/method.json)")
     parser.add_argument("--write", action="store_true", help=f"write {HOME.relative_to(ROOT)}")
     args = parser.parse_args(argv)
-    records = [json.loads(p.read_text()) for p in sorted((Path(args.folder) / "calibration").glob("*.json"))]
+    records = [json.loads(p.read_text()) for p in sorted((Path(args.folder) / "cases").glob("cal-null-*/method.json"))]
+    if not records:
+        raise SystemExit(f"{args.folder}/cases: no cal-null-*/method.json (run python -m benchmarks.diagnosis "
+                         "--recalibrate --out DIR first)")
     result = calibrate(records)
     text = ("# Diagnosis thresholds, derived from simulation (never tuned to the scored cases):\n"
             "# written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, \"Thresholds\".\n"

@@ -11,9 +11,13 @@ Only the scorer reads ``Case.answer``. The diagnosis sees ``Case.model``
 
 A case is a plain mapping (``suite.yaml``), e.g.::
 
-    {name: E01, seed: 3, extension: {viscera: {mass_kg: 8, frequency_hz: 6}},
+    {name: dev-sweep-viscera-z4-r1, seed: 20030, extension: {viscera: {mass_kg: 8, frequency_hz: 6}},
      nuisance: true, noise_n: 2.0}
-    {name: O01, seed: 9, out_of_library: forefoot_fat_pad, nuisance: true}
+    {name: dev-ool-forefoot_fat_pad, seed: 26000, out_of_library: forefoot_fat_pad, nuisance: true}
+
+The answer of a case with an effect also carries its size in the GRF (``answer["effect"]``): on the
+first landing, noise-free, the truth with and without the effect (same touchdown state): the change
+of the peak vertical GRF and the RMS of the change over 0-200 ms, both in body weights.
 
 The nuisance (drawn from the case's seed, ``nuisance: true``): the contact
 exponent b of both pads in 2.8-3.2 (the model keeps 3: x^b changes shape, not
@@ -159,6 +163,22 @@ def _record(time_fine, grf_fine, *, rng, cutoff_hz, noise_n):
     return time, grf_fine[samples] + rng.normal(0.0, noise_n, samples.size)
 
 
+EFFECT_SPAN_S = 0.200     # the diagnosis span
+
+
+def _effect(without, truth_params, initial, table) -> dict:
+    """The effect's size in the GRF (module docstring) [BW]: ``table`` is the truth's simulation."""
+    other = simulate(without.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ).table
+    body_weight = truth_params.body_weight_n
+    time = table["time_from_touchdown_s"].to_numpy()
+    inside = time <= EFFECT_SPAN_S + 1e-9
+    with_effect, base = table["grf_y_n"].to_numpy()[inside], other["grf_y_n"].to_numpy()[inside]
+    change = with_effect - base
+    return {"peak_change_bw": float((with_effect.max() - base.max()) / body_weight),
+            "rms_change_bw": float(np.sqrt(np.mean(change ** 2)) / body_weight),
+            "max_abs_change_bw": float(np.max(np.abs(change)) / body_weight)}
+
+
 def build_case(spec: dict, /, *, trials: int = 3) -> Case:
     """A Case from its mapping (module docstring); deterministic in ``spec['seed']``."""
     from pipeline.fit.problem import TrialData
@@ -173,6 +193,7 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
     nuisance = _nuisance(truth, rng) if spec.get("nuisance", True) else {"amplifier_cutoff_hz": None,
                                                                            "angle_bias_deg": {}}
     answer["nuisance"] = nuisance
+    without = parse_parameters(truth)
     if spec.get("out_of_library"):
         add_out_of_library(truth, spec["out_of_library"])
     extensions = spec.get("extension") or {}
@@ -195,6 +216,8 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
         measured = {s: angles[(s, "bone")] + bias.get(s, 0.0) + float(rng.normal(0, 0.3)) for s in SEGMENTS}
         seen = copy.deepcopy(initial)
         seen["angles_deg"] = {s: v + bias.get(s, 0.0) for s, v in initial["angles_deg"].items()}
+        if k == 0 and (extensions or spec.get("out_of_library")):
+            answer["effect"] = _effect(without, truth_params, initial, table)
         out.append(TrialData(f"drop{k + 1:02d}", seen, time, grf, measured, angle_time_s=ANGLE_TIME_S,
                              sample_interval_s=1.0 / PLATE_RATE_HZ))
         flight.append(rng.normal(0.0, answer["noise_n"], 240))      # 0.2 s of unloaded plate before contact

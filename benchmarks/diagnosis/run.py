@@ -1,25 +1,31 @@
-"""Run the diagnosis on every case of a suite, through the functions the workflow
-uses (pipeline.fit.staged.staged_fit for the base fit, as the fit stage;
-pipeline.diagnosis.stage for the rest), and store per case what the decision
-needs (threshold-free: the verdict is applied afterwards by score.py with the
-calibrated thresholds). Answer keys are written beside, for the scorer only.
+"""One job of the diagnosis benchmark: a case's base, or one arm on it (benchmarks/diagnosis/Snakefile
+runs one job per case and arm). Every record is threshold-free: score.py applies the calibrated
+thresholds afterwards. Answer keys ride in the records, for the scorer only.
 
-    python -m benchmarks.diagnosis.run calibration --out /tmp/diag [--quick]
-    python -m benchmarks.diagnosis.run scored --out /tmp/diag [--quick] [--jobs 2]
+    python -m benchmarks.diagnosis.run base   --case dev-sweep-viscera-z3-r1 --out DIR/cases/<case>/base.json
+    python -m benchmarks.diagnosis.run method --case ... --base DIR/cases/<case>/base.json --out .../method.json
+    python -m benchmarks.diagnosis.run oracle --case ... --base ... --out .../oracle.json
+    python -m benchmarks.diagnosis.run oracle-viscera --case cal-null-r01 --base ... --out ...
 
-A rerun into the same folder resumes: cases stored by the same code (its fingerprint, in each
-record) are kept, cases stored by other code are run again.
+* base: the case built from its seed (cases.py), fitted as the fit stage fits
+  (pipeline.fit.staged.staged_fit), refitted over the diagnosis span (pipeline.diagnosis.stage.prepare);
+* method: today's diagnosis on that base (rank, the three refits, the pair: the workflow's functions);
+* oracle: the truth's structure handed over, two ways: (a) fitted from the a-priori model as a subject
+  is fitted (staged fit, then the span refit, the extension held at its true values), (b) refitted
+  from the fitted base by the stage's own candidate refit (pipeline.diagnosis.select.refit, started at
+  the true values, 20 evaluations). Its held-out gain 1 - RMS_oracle / RMS_base says whether the effect
+  can be seen through these channels and this nuisance at all;
+* oracle-<extension> on a calibration null: the same two searches with that extension at its library
+  defaults, on a subject with nothing missing: the oracle's null distribution.
 """
 from __future__ import annotations
 
 import argparse
 import hashlib
-import json
 import time
-from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
 
-import yaml
+import numpy as np
 
 from pipeline.adapters import files
 
@@ -27,113 +33,155 @@ HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 
 
-def suite_cases(which: str, *, quick: bool = False) -> list[dict]:
-    """The case specs of ``which`` (calibration | scored) from suite.yaml."""
-    suite = yaml.safe_load((HERE / "suite.yaml").read_text())
-    if which == "calibration":
-        n = suite["quick"]["calibration_nulls"] if quick else suite["calibration"]["nulls"]
-        start = suite["calibration"]["seeds_from"]
-        return [{"name": f"C{k + 1:02d}", "seed": start + k, "nuisance": True} for k in range(n)]
-    s = suite["scored"]
-    seed = s["seeds_from"]
-    cases, index = [], 0
-    for name, sizes in s["effects"].items():
-        for size in ("small", "large"):
-            index += 1
-            cases.append({"name": f"E{index:02d}", "seed": seed + index, "extension": {name: sizes[size]},
-                          "size": size, "nuisance": True})
-    sweep = s["noise_sweep"]
-    for k, noise in enumerate(sweep["noise_n"]):
-        cases.append({"name": f"S{k + 1:02d}", "seed": seed + 100 + k, "size": sweep["size"], "noise_n": noise,
-                      "extension": {sweep["effect"]: s["effects"][sweep["effect"]][sweep["size"]]}, "nuisance": True})
-    for k, kind in enumerate(s["out_of_library"]):
-        cases.append({"name": f"O{k + 1:02d}", "seed": seed + 200 + k, "out_of_library": kind, "nuisance": True})
-    for k in range(s["nulls"]):
-        cases.append({"name": f"N{k + 1:02d}", "seed": seed + 300 + k, "nuisance": True})
-    if quick:
-        keep = set(suite["quick"]["cases"])
-        cases = [c for c in cases if c["name"] in keep]
-    return cases
+# what a record depends on: the model, the pipeline, and the benchmark's case building and jobs (not
+# its scoring, not suite.yaml's bookkeeping, not the calibrated thresholds, which score.py applies)
+FINGERPRINTED = ("model", "pipeline", "benchmarks/diagnosis/cases.py", "benchmarks/diagnosis/run.py",
+                 "benchmarks/diagnosis/suite.py")
 
 
 def code_fingerprint() -> str:
-    """A hash of the code a case's record depends on (the model, the pipeline, this benchmark and its
-    suite): a stored record made by other code is run again, not resumed."""
+    """A hash of the code a record depends on (FINGERPRINTED): the workflow passes it as a rule
+    parameter, so a record made by other code is run again, and score.py refuses a mix."""
     digest = hashlib.sha256()
-    for folder in ("model", "pipeline", "benchmarks/diagnosis"):
-        for path in sorted((ROOT / folder).rglob("*")):
-            if path.suffix in (".py", ".yaml") and path.name != "calibration.yaml":
-                digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes())
+    for entry in FINGERPRINTED:
+        path = ROOT / entry
+        for item in sorted(path.rglob("*")) if path.is_dir() else [path]:
+            if item.suffix in (".py", ".yaml") and item.name != "calibration.yaml":
+                digest.update(str(item.relative_to(ROOT)).encode() + b"\0" + item.read_bytes())
     return digest.hexdigest()[:16]
 
 
-def _resumable(target: Path, fingerprint: str) -> bool:
-    if not target.exists():
-        return False
-    try:
-        return json.loads(target.read_text()).get("code") == fingerprint
-    except ValueError:
-        return False
+def _spec(name: str) -> dict:
+    from benchmarks.diagnosis.suite import all_cases
+
+    cases = all_cases()
+    if name not in cases:
+        raise SystemExit(f"benchmarks/diagnosis/suite.yaml: case {name!r}: expected one of the suite's case names")
+    return cases[name]
 
 
-def run_case(spec: dict) -> dict:
-    """Build the case, fit its base as the fit stage does, run every diagnosis job; timings [s]."""
-    from benchmarks.diagnosis.cases import build_case
+def _prepared(case, params, *, max_evaluations: int = 40):
     from pipeline.diagnosis import stage
+
+    return stage.prepare(case.model, params, case.trials, fit_trials=[case.trials[0].name],
+                         quiet_n=case.flight_noise_n, max_evaluations=max_evaluations)
+
+
+def base_job(spec: dict) -> dict:
+    """The case's base as the fit stage and the diagnosis's span refit leave it."""
+    from benchmarks.diagnosis.cases import build_case
     from pipeline.fit.staged import staged_fit
 
-    case = build_case(spec)
     started = time.perf_counter()
+    case = build_case(spec)
     staged = staged_fit(case.model, fit_trial=case.trials[0])
-    fitted = time.perf_counter()
-    context = stage.prepare(case.model, staged.params, case.trials, fit_trials=[case.trials[0].name],
-                            quiet_n=case.flight_noise_n)
+    context = _prepared(case, staged.params)
+    return {"spec": spec, "answer": case.answer, "base": context.base.to_mapping(),
+            "seconds": time.perf_counter() - started}
+
+
+def _context(spec: dict, base: dict):
+    """The case and its diagnosis context rebuilt from the stored base (one engine evaluation, as
+    the workflow's refit jobs rebuild it)."""
+    from benchmarks.diagnosis.cases import build_case
+    from model import parse_parameters
+
+    case = build_case(spec)
+    return case, _prepared(case, parse_parameters(base["base"]), max_evaluations=1)
+
+
+def method_job(spec: dict, base: dict) -> dict:
+    """Today's diagnosis on the case (every job of the workflow, the pair always refitted)."""
+    from pipeline.diagnosis import stage
+
+    started = time.perf_counter()
+    case, context = _context(spec, base)
     ranking = stage.rank(context)
     singles = [stage.refit_slot(context, ranking, slot=k) for k in range(stage.TOP_K)]
     pair = stage.pair_slot(context, ranking, singles, thresholds=None)
-    done = time.perf_counter()
     strip = lambda c: {k: v for k, v in c.items() if k != "params"}      # noqa: E731
     return {"spec": spec, "answer": case.answer, "ranking": ranking, "singles": [strip(s) for s in singles],
-            "pair": strip(pair), "seconds": {"base_fit": fitted - started, "diagnosis": done - fitted},
-            "code": code_fingerprint()}
+            "pair": strip(pair), "seconds": time.perf_counter() - started}
 
 
-def _run_and_write(spec: dict, target: Path) -> str:
-    record = run_case(spec)
-    files.write_json(target, record)
-    return (f"{spec['name']}: base fit {record['seconds']['base_fit']:.1f} s, diagnosis "
-            f"{record['seconds']['diagnosis']:.1f} s")
+def _oracle_gains(case, context, *, names: list, values: dict, out_of_library=None) -> dict:
+    """Held-out RMS [% peak] of the base, (a) the structure fitted from the a-priori model, (b) the
+    candidate refit from the fitted base at ``values``; gains 1 - after / base."""
+    from model import parse_parameters
+    from model.library import EXTENSIONS
+    from pipeline.diagnosis.noise import noise_estimates
+    from pipeline.diagnosis.select import held_out_metrics, mean_rms, refit
+    from pipeline.fit.staged import staged_fit
+
+    held = lambda params, c=context: mean_rms(held_out_metrics(params, c.held_out, objective=c.objective,  # noqa: E731
+                                                               rate_hz=c.rate_hz))
+    base_rms = held(context.base)
+    mapping = case.model.to_mapping()
+    if out_of_library:
+        from benchmarks.diagnosis.cases import add_out_of_library
+        add_out_of_library(mapping, out_of_library)
+    for name in names:
+        mapping = EXTENSIONS[name].apply(mapping, **values[name])
+    t0 = time.perf_counter()
+    structure = parse_parameters(mapping)
+    from_apriori = _prepared(case, staged_fit(structure, fit_trial=case.trials[0]).params)
+    a_rms = held(from_apriori.base, from_apriori)
+    out = {"base_rms_percent": base_rms, "apriori": {"rms_percent": a_rms, "gain": 1.0 - a_rms / base_rms,
+                                                     "seconds": time.perf_counter() - t0}}
+    if names and not out_of_library:
+        t0 = time.perf_counter()
+        noise = noise_estimates(context.fit_trials + context.held_out, quiet_n=context.quiet_n)["plate_noise_n"]
+        result = refit(context.base, names, probes={n: {"values": values[n], "size_factor": 1.0} for n in names},
+                       base_free=context.free, priors=context.priors, fit_trials=context.fit_trials,
+                       held_out=context.held_out, objective=context.objective, rate_hz=context.rate_hz,
+                       noise_n=noise, shifts=context.shifts)
+        b_rms = mean_rms(result["held_out"])
+        out["refit"] = {"rms_percent": b_rms, "gain": 1.0 - b_rms / base_rms, "values": result["values"],
+                        "seconds": time.perf_counter() - t0}
+    out["gain"] = max(v["gain"] for k, v in out.items() if isinstance(v, dict) and "gain" in v)
+    return out
+
+
+def oracle_job(spec: dict, base: dict, arm: str) -> dict:
+    """The oracle arm: the truth's own structure (arm "oracle"), or on a null one library extension
+    at its defaults (arm "oracle-<extension>")."""
+    from model.library import EXTENSIONS
+
+    started = time.perf_counter()
+    case, context = _context(spec, base)
+    if arm == "oracle":
+        truth = case.answer.get("extension") or {}
+        names, values = list(truth), truth
+    else:
+        name = arm.removeprefix("oracle-")
+        if name not in EXTENSIONS:
+            raise SystemExit(f"arm {arm!r}: expected oracle-<one of {', '.join(EXTENSIONS)}>")
+        names, values = [name], {name: EXTENSIONS[name].values(case.model.to_mapping(), {})}
+    gains = _oracle_gains(case, context, names=names, values=values,
+                          out_of_library=case.answer.get("out_of_library") if arm == "oracle" else None)
+    return {"spec": spec, "answer": case.answer, "arm": arm, "names": names, "values": values, **gains,
+            "seconds": time.perf_counter() - started}
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("suite", choices=("calibration", "scored"))
-    parser.add_argument("--out", required=True, help="a scratch folder; cases/<name>.json are written there")
-    parser.add_argument("--quick", action="store_true")
-    parser.add_argument("--only", nargs="*", help="case names to run (default: all)")
-    parser.add_argument("--jobs", type=int, default=1, help="cases run at once, one process each (default 1)")
+    parser.add_argument("arm", help="base | method | oracle | oracle-<extension>")
+    parser.add_argument("--case", required=True)
+    parser.add_argument("--base", help="the case's base.json (every arm but base)")
+    parser.add_argument("--out", required=True)
     args = parser.parse_args(argv)
-    if args.jobs < 1:
-        parser.error(f"--jobs: expected a whole number of at least 1, got {args.jobs}")
-    out = Path(args.out) / args.suite
-    out.mkdir(parents=True, exist_ok=True)
-    # a case already written by the same code is kept, so an interrupted run resumes where it stopped;
-    # one written by other code (an earlier version in the same folder) is run again
-    fingerprint = code_fingerprint()
-    chosen = [(spec, out / f"{spec['name']}.json") for spec in suite_cases(args.suite, quick=args.quick)
-              if not args.only or spec["name"] in args.only]
-    pending = [(spec, target) for spec, target in chosen if not _resumable(target, fingerprint)]
-    stale = sum(target.exists() for _, target in pending)
-    if stale:
-        print(f"{out}: {stale} stored case(s) made by other code are run again", flush=True)
-    if args.jobs == 1:
-        for spec, target in pending:
-            print(_run_and_write(spec, target), flush=True)
-        return 0
-    specs, targets = [s for s, _ in pending], [t for _, t in pending]
-    with ProcessPoolExecutor(max_workers=args.jobs) as pool:     # each case is seeded: order does not matter
-        for line in pool.map(_run_and_write, specs, targets):
-            print(line, flush=True)
+    np.seterr(all="ignore")
+    spec = _spec(args.case)
+    if args.arm == "base":
+        record = base_job(spec)
+    else:
+        if not args.base:
+            parser.error(f"{args.arm}: --base (the case's base.json) is required")
+        base = files.read_json(args.base)
+        record = method_job(spec, base) if args.arm == "method" else oracle_job(spec, base, args.arm)
+    record["code"] = code_fingerprint()
+    files.write_json(args.out, record)
+    print(f"{args.case} {args.arm}: {record['seconds']:.1f} s", flush=True)
     return 0
 
 

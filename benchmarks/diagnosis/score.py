@@ -1,23 +1,56 @@
-"""Score the stored scored-suite runs (run.py) with the calibrated thresholds:
-the verdict of each case (pipeline.diagnosis.stage.conclude, the workflow's
-own function), against its answer key (read here only). Writes results.md
-and results.json beside this file.
+"""Score the benchmark's stored records (run.py; one folder per case, one file per arm) with the
+calibrated thresholds (pipeline/diagnosis/calibration.yaml): each case's verdict through the
+workflow's own pipeline.diagnosis.stage.conclude, against its answer key (read here only). Reads
+whatever records exist, so a partial run scores as partial: every rate carries its n and its
+Clopper-Pearson interval. Writes results.json, results.md and power.png.
 
-    python -m benchmarks.diagnosis.score DIR
+    python -m benchmarks.diagnosis.score DIR [--results OUTDIR]      (default OUTDIR: beside this file)
+
+The measures (docs/diagnosis.md, "Benchmark"), per seed range (development; final under "final"):
+* detection_power: per extension and size, the share of cases whose verdict is not
+  ``nothing_missing`` (the diagnosis saw that something is missing);
+* detectable: the oracle arm (run.py) lowers the held-out error by more than the same search does on
+  95 % of the calibration nulls (stats.detection_threshold, per extension);
+* identification_accuracy_detectable: among detectable single-extension cases, the share named right,
+  each extension weighted equally;
+* misnamed_rate: among every case with an effect (in the library or out of it), the share given a
+  library name that is not the truth;
+* null_false_positive_rate: the share of scored nulls not read ``nothing_missing``, with its
+  one-sided 95 % Clopper-Pearson upper bound; by_null_kind splits it (model: cases.py's nulls;
+  generator: nulls made by pipeline.synthetic through the readers, not built yet, so n = 0);
+* out_of_library_unexplained_rate, each out-of-library case with its oracle gain;
+* top1_accuracy: right name over every in-library case, detectable or not (the earlier headline,
+  kept for comparison);
+* cases with two effects at once, listed.
 """
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import platform
-from collections import Counter, defaultdict
+from collections import defaultdict
 from pathlib import Path
 
 import numpy as np
 
+from benchmarks.diagnosis import stats
+from benchmarks.diagnosis.calibrate import HOME
+
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
+RANGES = ("development", "final")
+
+
+def load_records(folder) -> dict:
+    """case name -> {arm: record}; refuses records made by different code (a stale folder)."""
+    out = defaultdict(dict)
+    for path in sorted((Path(folder) / "cases").glob("*/*.json")):
+        out[path.parent.name][path.stem] = json.loads(path.read_text())
+    codes = {r.get("code") for arms in out.values() for r in arms.values()}
+    if len(codes) > 1:
+        raise SystemExit(f"{folder}: records made by {len(codes)} versions of the code ({', '.join(map(str, codes))}): "
+                         "run the workflow again into this folder (it reruns the stale jobs) or use a new folder")
+    return dict(out)
 
 
 def truth_label(answer: dict) -> str:
@@ -35,130 +68,372 @@ def predicted_label(diagnosis: dict) -> str:
     return diagnosis["verdict"]
 
 
-def recovery(diagnosis: dict, answer: dict) -> dict:
-    """parameter -> {true, fitted, error_percent} of an accepted extension that is the true one."""
-    true = (answer.get("extension") or {})
-    values = (diagnosis["details"].get("extension_values") or {})
-    out = {}
-    for name, params in values.items():
-        for key, fitted in params.items():
-            if name in true and key in true[name] and true[name][key]:
-                t = true[name][key]
-                out[f"{name}.{key}"] = {"true": t, "fitted": fitted, "error_percent": 100.0 * (fitted - t) / abs(t)}
-    return out
+def oracle_thresholds(records: dict) -> dict:
+    """extension -> the detection threshold from the calibration nulls' oracle-<extension> records."""
+    from model.library import EXTENSIONS
+
+    gains = defaultdict(list)
+    for name, arms in records.items():
+        for arm, record in arms.items():
+            if name.startswith("cal-") and arm.startswith("oracle-"):
+                gains[arm.removeprefix("oracle-")].append(record["gain"])
+    return {e: {**stats.detection_threshold(gains[e]), "null_gains": sorted(gains[e])} for e in EXTENSIONS}
 
 
-def score(folder, *, thresholds: dict) -> dict:
+def case_rows(records: dict, *, thresholds: dict, detect: dict) -> list:
     from pipeline.diagnosis.stage import conclude
 
-    cases = []
-    for path in sorted((Path(folder) / "scored").glob("*.json")):
-        record = json.loads(path.read_text())
+    rows = []
+    for name, arms in sorted(records.items()):
+        if name.startswith("cal-") or "method" not in arms:
+            continue
+        record = arms["method"]
+        spec, answer = record["spec"], record["answer"]
         diagnosis = conclude(record["ranking"], record["singles"], record["pair"], thresholds=thresholds)
-        answer = record["answer"]
+        pooled = conclude(record["ranking"], record["singles"], record["pair"],
+                          thresholds={k: v for k, v in thresholds.items() if k != "reduction_thresholds"})
         truth, predicted = truth_label(answer), predicted_label(diagnosis)
-        kind = "in_library" if answer.get("extension") else "out_of_library" if answer.get("out_of_library") else "null"
-        correct = {"in_library": predicted == truth, "null": predicted == "nothing_missing",
-                   "out_of_library": predicted == "unexplained"}[kind]
-        ranked = [r["name"] for r in record["ranking"]["ranked"]]
-        true_rank = (ranked.index(truth) + 1) if truth in ranked else None
-        cases.append({"name": record["spec"]["name"], "kind": kind, "truth": truth, "size": record["spec"].get("size"),
-                      "noise_n": answer["noise_n"], "predicted": predicted, "correct": correct,
-                      "probe_rank_of_truth": true_rank, "finding": diagnosis["finding"],
-                      "before_rms_percent": diagnosis["before"]["rms_error_percent_span"],
-                      "after_rms_percent": (diagnosis["after"] or {}).get("rms_error_percent_span"),
-                      "recovery": recovery(diagnosis, answer) if correct and kind == "in_library" else {},
-                      "seconds": record["seconds"]})
-    by_kind = defaultdict(list)
-    for c in cases:
-        by_kind[c["kind"]].append(c)
-    inlib, nulls, ool = by_kind["in_library"], by_kind["null"], by_kind["out_of_library"]
-    confusion = Counter((c["truth"], c["predicted"]) for c in cases)
-    correct_detections = [c for c in inlib if c["correct"]]
-    seconds = [c["seconds"]["base_fit"] + c["seconds"]["diagnosis"] for c in cases]
-    diag_seconds = [c["seconds"]["diagnosis"] for c in cases]
+        ranked = [r["name"] for r in record["ranking"]["ranked"] if r["score"] > 0]
+        names = list(answer.get("extension") or {})
+        row = {"name": name, "range": spec["range"], "kind": spec["kind"], "truth": truth, "predicted": predicted,
+               "pooled_predicted": predicted_label(pooled), "verdict": diagnosis["verdict"],
+               "detected": diagnosis["verdict"] != "nothing_missing", "correct": predicted == truth,
+               "sweep": spec.get("sweep"), "noise_n": answer["noise_n"], "effect": answer.get("effect"),
+               "probe_rank_of_truth": [ranked.index(n) + 1 if n in ranked else None for n in names],
+               "before_rms_percent": diagnosis["before"]["rms_error_percent_span"],
+               "after_rms_percent": (diagnosis["after"] or {}).get("rms_error_percent_span"),
+               "seconds": {"base": arms["base"]["seconds"] if "base" in arms else None,
+                           "method": record["seconds"]}}
+        oracle = arms.get("oracle")
+        if oracle is not None:
+            limits = [detect[n] for n in names]
+            row["oracle"] = {"gain": oracle["gain"], "apriori_gain": oracle["apriori"]["gain"],
+                             "refit_gain": (oracle.get("refit") or {}).get("gain"),
+                             "base_rms_percent": oracle["base_rms_percent"], "seconds": oracle["seconds"]}
+            # a pair: detectable when its gain exceeds the larger of its extensions' null thresholds
+            row["detectable"] = (stats.detectable(oracle["gain"], max(limits, key=lambda t: t["threshold"] or 0))
+                                 if limits and all(t["threshold"] is not None for t in limits) else None)
+        rows.append(row)
+    return rows
+
+
+def _rate(rows, test) -> dict:
+    return stats.rate(sum(bool(test(r)) for r in rows), len(rows))
+
+
+def summary(rows: list) -> dict:
+    """The fixed measures over one seed range's rows."""
+    from model.library import EXTENSIONS
+
+    sweep = [r for r in rows if r["kind"] == "sweep"]
+    in_library = [r for r in rows if r["kind"] in ("sweep", "pair")]
+    ool = [r for r in rows if r["kind"] == "out_of_library"]
+    nulls = {"model": [r for r in rows if r["kind"] == "null"],
+             "generator": [r for r in rows if r["kind"] == "generator_null"]}
+    every_null = nulls["model"] + nulls["generator"]
+    power, mds = {}, {}
+    for name in EXTENSIONS:
+        mine = [r for r in sweep if r["sweep"]["extension"] == name]
+        if not mine:
+            continue
+        unit = mine[0]["sweep"]["unit"]
+        cells = []
+        for size in sorted({r["sweep"]["size"] for r in mine}):
+            at = [r for r in mine if r["sweep"]["size"] == size]
+            effects = [r["effect"] for r in at if r.get("effect")]
+            cells.append({"size": size, "unit": unit, **_rate(at, lambda r: r["detected"]),
+                          "identified": sum(r["correct"] for r in at),
+                          "oracle_detectable": sum(bool(r.get("detectable")) for r in at),
+                          "oracle_run": sum(r.get("detectable") is not None for r in at),
+                          "peak_change_bw": float(np.mean([abs(e["peak_change_bw"]) for e in effects])) if effects else None,
+                          "rms_change_bw": float(np.mean([e["rms_change_bw"] for e in effects])) if effects else None})
+        power[name] = cells
+        sizes = [c["size"] for c in cells]
+        entry = {"unit": unit, "sizes_tested": sizes, "cases": len(mine)}
+        for p in (50, 90):
+            found = stats.size_at_power(sizes, [c["k"] for c in cells], [c["n"] for c in cells], p / 100)
+            entry[f"power_{p}"] = found["size"] if found["bound"] == "interpolated" else None
+            entry[f"power_{p}_bound"] = found["bound"]
+            if found["bound"] == "at_most_smallest":
+                entry[f"power_{p}_at_most"] = found["size"]
+            for key in ("peak_change_bw", "rms_change_bw"):
+                ys = [c[key] for c in cells]
+                entry[f"power_{p}_{key}"] = (stats.interpolate_log(found["size"], sizes, ys)
+                                             if found["size"] is not None and None not in ys else None)
+        mds[name] = entry
+    detectable = [r for r in sweep if r.get("detectable")]
+    groups = {n: (sum(r["correct"] for r in detectable if r["sweep"]["extension"] == n),
+                  sum(1 for r in detectable if r["sweep"]["extension"] == n)) for n in EXTENSIONS}
+    identification = stats.balanced_accuracy(groups)
+    with_effect = in_library + ool
+    misnamed = _rate(with_effect, lambda r: r["verdict"] == "extension_found" and r["predicted"] != r["truth"])
+    fp = _rate(every_null, lambda r: r["verdict"] != "nothing_missing")
+    by_kind = {}
+    for kind, group in nulls.items():
+        g = _rate(group, lambda r: r["verdict"] != "nothing_missing")
+        by_kind[kind] = {"null_false_positive_rate": g["rate"], "null_false_positive_upper95": g["upper95"],
+                         "n_scored_nulls": g["n"], "false_positives": g["k"]}
+    unexplained = _rate(ool, lambda r: r["verdict"] == "unexplained")
+    top1 = _rate(in_library, lambda r: r["correct"])
+    pooled = {"top1": _rate(in_library, lambda r: r["pooled_predicted"] == r["truth"]),
+              "false_positive": _rate(every_null, lambda r: r["pooled_predicted"] != "nothing_missing")}
     return {
-        "top1_accuracy": sum(c["correct"] for c in inlib) / len(inlib) if inlib else None,
-        "null_false_positive_rate": sum(not c["correct"] for c in nulls) / len(nulls) if nulls else None,
-        "out_of_library_unexplained_rate": sum(c["correct"] for c in ool) / len(ool) if ool else None,
-        "held_out_error_reduced_on_every_correct_detection": all(
-            c["after_rms_percent"] is not None and c["after_rms_percent"] < c["before_rms_percent"]
-            for c in correct_detections) if correct_detections else None,
-        "probe_top1_rate": sum(c["probe_rank_of_truth"] == 1 for c in inlib) / len(inlib) if inlib else None,
-        "probe_top3_rate": sum((c["probe_rank_of_truth"] or 99) <= 3 for c in inlib) / len(inlib) if inlib else None,
-        "counts": {"in_library": len(inlib), "null": len(nulls), "out_of_library": len(ool), "all": len(cases)},
-        "thresholds": thresholds,
-        "confusion": [{"truth": t, "predicted": p, "n": n} for (t, p), n in sorted(confusion.items())],
-        "seconds_per_case": {"mean": float(np.mean(seconds)), "max": float(np.max(seconds)),
-                             "diagnosis_mean": float(np.mean(diag_seconds)), "diagnosis_max": float(np.max(diag_seconds))}
-        if cases else {},
-        "machine": f"{platform.machine()}, {platform.python_version()}",
-        "cases": cases,
+        "identification_accuracy_detectable": identification["rate"],
+        "detection_power": power,
+        "minimum_detectable_size": mds,
+        "null_false_positive_rate": fp["rate"],
+        "null_false_positive_upper95": fp["upper95"],
+        "n_scored_nulls": fp["n"],
+        "by_null_kind": by_kind,
+        "out_of_library_unexplained_rate": unexplained["rate"],
+        "misnamed_rate": misnamed["rate"],
+        "top1_accuracy": top1["rate"],
+        "counts": {"sweep": len(sweep), "pairs": len(in_library) - len(sweep), "out_of_library": len(ool),
+                   "model_nulls": len(nulls["model"]), "generator_nulls": len(nulls["generator"]),
+                   "detectable_sweep": len(detectable),
+                   "oracle_run_sweep": sum(r.get("detectable") is not None for r in sweep)},
+        "intervals": {"identification_by_extension": identification["by_group"], "misnamed": misnamed,
+                      "null_false_positive": fp, "out_of_library_unexplained": unexplained, "top1": top1},
+        "pooled_threshold_rule": pooled,
+        "out_of_library": [{"name": r["name"], "truth": r["truth"], "verdict": r["predicted"],
+                            "oracle_gain": (r.get("oracle") or {}).get("gain"), "effect": r.get("effect")} for r in ool],
+        "pairs": [{"name": r["name"], "truth": r["truth"], "verdict": r["predicted"], "detectable": r.get("detectable"),
+                   "oracle_gain": (r.get("oracle") or {}).get("gain")} for r in in_library if r["kind"] == "pair"],
     }
 
 
-def markdown(result: dict) -> str:
+def score(folder) -> dict:
+    from benchmarks.diagnosis.suite import load
+    from pipeline.adapters.diagnosis import thresholds as read_thresholds
+
+    suite = load()
+    thresholds = read_thresholds(HOME)
+    records = load_records(folder)
+    detect = oracle_thresholds(records)
+    rows = case_rows(records, thresholds=thresholds, detect=detect)
+    seeds = {name: arms[next(iter(arms))]["spec"]["seed"] for name, arms in records.items()}
+    out = summary([r for r in rows if r["range"] == "development"])
+    out["design_commit"] = suite["design_commit"]
+    out["final"] = summary([r for r in rows if r["range"] == "final"])
+    for part, which in ((out, "development"), (out["final"], "final")):
+        mine = [seeds[r["name"]] for r in rows if r["range"] == which]
+        part["seeds"] = [min(mine), max(mine)] if mine else None
+    cal = sorted(seeds[n] for n in records if n.startswith("cal-"))
+    out["oracle_null_thresholds"] = detect
+    out["oracle_null_seeds"] = [cal[0], cal[-1]] if cal else None
+    out["thresholds"] = thresholds
+    jobs = [r["seconds"][k] for r in rows for k in ("base", "method") if r["seconds"].get(k) is not None]
+    jobs += [a["seconds"] for arms in records.values() for k, a in arms.items() if k.startswith("oracle")]
+    out["seconds_per_job"] = {"mean": float(np.mean(jobs)), "max": float(np.max(jobs)), "jobs": len(jobs)} if jobs else {}
+    out["machine"] = f"{platform.machine()}, {platform.python_version()}"
+    out["code"] = next((r.get("code") for arms in records.values() for r in arms.values()), None)
+    out["cases"] = rows
+    return out
+
+
+def _pct(v) -> str:
+    return "n/a" if v is None else f"{100 * v:.0f} %"
+
+
+def _interval(r: dict) -> str:
+    if not r or not r.get("n"):
+        return "n/a (no cases)"
+    lo, hi = r["interval95"]
+    return f"{_pct(r['rate'])} ({r['k']} of {r['n']}; 95 % CI {_pct(lo)}-{_pct(hi)})"
+
+
+def _size(v, unit) -> str:
+    if v is None:
+        return "-"
+    if unit == "s":
+        return f"{1000 * v:.3g} ms"
+    if unit == "1":
+        return f"{v:.3g}"
+    return f"{v:.3g} {unit.replace('^2', '²')}"
+
+
+def _mds_cell(entry: dict, p: int) -> str:
+    bound = entry[f"power_{p}_bound"]
+    unit = entry["unit"]
+    if bound == "beyond_largest":
+        return f"> {_size(max(entry['sizes_tested']), unit)} (not reached)"
+    if bound == "at_most_smallest":
+        return f"<= {_size(entry[f'power_{p}_at_most'], unit)} (smallest tested)"
+    peak, rms = entry[f"power_{p}_peak_change_bw"], entry[f"power_{p}_rms_change_bw"]
+    effect = f"; peak {peak:.3g} BW, RMS {rms:.3g} BW" if peak is not None and rms is not None else ""
+    return f"{_size(entry[f'power_{p}'], unit)}{effect}"
+
+
+def range_markdown(r: dict, title: str) -> list:
+    i = r["intervals"]
+    c = r["counts"]
+    fp = i["null_false_positive"]
+    lines = [f"### {title}", ""]
+    if not r.get("seeds"):
+        return lines + ["Not run.", ""]
+    lines += [f"Seeds {r['seeds'][0]}-{r['seeds'][1]} (not every seed in between: suite.yaml, suite.py); "
+              f"{c['sweep']} sweep cases ({c['oracle_run_sweep']} with the oracle arm, {c['detectable_sweep']} "
+              f"detectable), {c['pairs']} with two effects, {c['out_of_library']} out of the library, "
+              f"{c['model_nulls']} model-level and {c['generator_nulls']} generator-made nulls.", "",
+              "| measure | value |", "|---|---|",
+              f"| identification accuracy among detectable cases, extensions weighted equally | "
+              f"{_pct(r['identification_accuracy_detectable'])} (over "
+              f"{len(i['identification_by_extension'])} extensions with a detectable case) |",
+              f"| misnamed: a wrong library name, truth in the library or out of it | {_interval(i['misnamed'])} |",
+              f"| null false-positive rate (one-sided 95 % upper bound) | {_interval(fp)}; upper bound "
+              f"{_pct(fp.get('upper95'))} |"]
+    for kind, g in r["by_null_kind"].items():
+        if g["n_scored_nulls"]:
+            lines.append(f"| ... {kind}-made nulls | {g['false_positives']} of {g['n_scored_nulls']}; upper bound "
+                         f"{_pct(g['null_false_positive_upper95'])} |")
+        else:
+            lines.append(f"| ... {kind}-made nulls | not built yet (n = 0) |")
+    lines += [f"| out-of-library read `unexplained` | {_interval(i['out_of_library_unexplained'])} |",
+              f"| top-1 over every in-library case, detectable or not (comparison only) | {_interval(i['top1'])} |",
+              f"| the pooled reduction threshold instead (comparison): top-1; false positives | "
+              f"{_interval(r['pooled_threshold_rule']['top1'])}; {_interval(r['pooled_threshold_rule']['false_positive'])} |",
+              ""]
+    if i["identification_by_extension"]:
+        lines += ["Identification among detectable cases, per extension: " + ", ".join(
+            f"{n} {g['k']} of {g['n']}" for n, g in i["identification_by_extension"].items()) + ".", ""]
+    lines += ["Detection power (verdict not `nothing_missing`) by size; the oracle column: cases whose truth, "
+              "handed over, lowers the held-out error beyond the nulls' 95 % (detectable); the effect on the "
+              "noise-free GRF of the first landing (|change of the peak|, RMS of the change over 0-200 ms, mean "
+              "over the seeds).", "",
+              "| extension | size | detected | named right | oracle: detectable | peak change [BW] | RMS change [BW] |",
+              "|---|---|---|---|---|---|---|"]
+    for name, cells in r["detection_power"].items():
+        for cell in cells:
+            lines.append(f"| {name} | {_size(cell['size'], cell['unit'])} | {cell['k']} of {cell['n']} | "
+                         f"{cell['identified']} of {cell['n']} | {cell['oracle_detectable']} of {cell['oracle_run']} | "
+                         f"{'-' if cell['peak_change_bw'] is None else format(cell['peak_change_bw'], '.3g')} | "
+                         f"{'-' if cell['rms_change_bw'] is None else format(cell['rms_change_bw'], '.3g')} |")
+    lines += ["", "Minimum detectable size (the monotone power curve interpolated in log size; never extrapolated "
+              "beyond the sizes tested):", "", "| extension | 50 % power | 90 % power | cases |", "|---|---|---|---|"]
+    for name, entry in r["minimum_detectable_size"].items():
+        lines.append(f"| {name} | {_mds_cell(entry, 50)} | {_mds_cell(entry, 90)} | {entry['cases']} |")
+    if r["out_of_library"]:
+        lines += ["", "Out of the library (oracle gain: the rider itself fitted from the a-priori model):", "",
+                  "| case | verdict | oracle gain | peak change [BW] | RMS change [BW] |", "|---|---|---|---|---|"]
+        for o in r["out_of_library"]:
+            e = o["effect"] or {}
+            lines.append(f"| {o['name']} | {o['verdict']} | {_pct(o['oracle_gain'])} | "
+                         f"{e.get('peak_change_bw', float('nan')):.3g} | {e.get('rms_change_bw', float('nan')):.3g} |")
+    if r["pairs"]:
+        lines += ["", "Two effects at once:", "", "| case | truth | verdict | detectable | oracle gain |",
+                  "|---|---|---|---|---|"]
+        lines += [f"| {p['name']} | {p['truth']} | {p['verdict']} | {p['detectable']} | {_pct(p['oracle_gain'])} |"
+                  for p in r["pairs"]]
+    return lines + [""]
+
+
+def markdown(result: dict, *, preamble: str = "") -> str:
     r = result
-    pct = lambda v: "n/a" if v is None else f"{100 * v:.0f} %"        # noqa: E731
-    lines = ["# Diagnosis benchmark: concealed effects", "",
-             "Generated by `python -m benchmarks.diagnosis` (run.py, calibrate.py, score.py); the cases are built by "
-             "`benchmarks/diagnosis/cases.py` (module docstring: the nuisance), the thresholds come from the "
-             "calibration suite (other seeds) in `pipeline/diagnosis/calibration.yaml`.", "",
-             "| measure | value | target |", "|---|---|---|",
-             f"| top-1 accuracy, in-library effects ({r['counts']['in_library']} cases) | {pct(r['top1_accuracy'])} | >= 90 % |",
-             f"| false-positive rate, nulls with nuisance ({r['counts']['null']}) | {pct(r['null_false_positive_rate'])} | <= 10 % |",
-             f"| out-of-library reported unexplained ({r['counts']['out_of_library']}) | {pct(r['out_of_library_unexplained_rate'])} | all |",
-             f"| held-out RMS error reduced on every correct detection | {r['held_out_error_reduced_on_every_correct_detection']} | yes |",
-             f"| score test ranks the true extension first / in the top 3 | {pct(r['probe_top1_rate'])} / {pct(r['probe_top3_rate'])} | (diagnostic) |",
-             "", "Thresholds (pipeline/diagnosis/calibration.yaml): held-out reduction > "
-             + (", ".join(f"{k} {v:.3f}" for k, v in r["thresholds"]["reduction_thresholds"].items())
-                if r["thresholds"].get("reduction_thresholds") else f"{r['thresholds']['reduction_threshold']:.3f}")
-             + f"; structure (held-out RMS) <= {r['thresholds']['structure_threshold_percent']:.2f} % of peak.", ""]
-    if r.get("pooled_threshold_rule"):
-        p = r["pooled_threshold_rule"]
-        lines += [f"For comparison, one pooled reduction threshold ({r['thresholds']['reduction_threshold']:.3f}) for "
-                  f"every extension (the rule before the per-extension one): top-1 {pct(p['top1_accuracy'])}, "
-                  f"false-positive rate {pct(p['null_false_positive_rate'])}, out-of-library unexplained "
-                  f"{pct(p['out_of_library_unexplained_rate'])}.", ""]
-    s = r.get("seconds_per_case", {})
+    t = r["thresholds"]
+    lines = ["# Diagnosis benchmark: what today's diagnosis can see, and how often it names it", "",
+             "Generated by `python -m benchmarks.diagnosis.score` from the records of the benchmark's workflow "
+             "(`benchmarks/diagnosis/Snakefile`, one job per case and arm; `python -m benchmarks.diagnosis`). "
+             "Cases: `benchmarks/diagnosis/cases.py` (the nuisance: its docstring), `suite.yaml`. Method thresholds "
+             "from the calibration nulls only (`pipeline/diagnosis/calibration.yaml`, seeds 1000-1058), none from "
+             "the scored ranges. Oracle null distribution: the calibration nulls "
+             + (f"(seeds {r['oracle_null_seeds'][0]}-{r['oracle_null_seeds'][1]})" if r["oracle_null_seeds"] else "(none run)")
+             + f". Design commit (the method measured): `{r['design_commit']}`. Code fingerprint of the records: "
+             f"`{r['code']}`.", ""]
+    if preamble:
+        lines += [preamble.strip(), ""]
+    lines += ["## Measures", ""]
+    lines += range_markdown(r, "Development seeds")
+    lines += range_markdown(r["final"], "Final seeds")
+    lines += ["## Detectability thresholds (the oracle's null distribution)", "",
+              "Per extension: the same oracle search (the extension at its library defaults, (a) fitted from the "
+              "a-priori model, (b) refitted from the fitted base; the larger gain) on calibration nulls; the "
+              "threshold is the distribution-free 95 % order statistic (with fewer than 19 nulls the largest "
+              "value, which a new null exceeds with probability 1/(n+1)).", "",
+              "| extension | nulls | threshold (held-out gain) | exceeded by a new null with probability | null gains |",
+              "|---|---|---|---|---|"]
+    for name, d in r["oracle_null_thresholds"].items():
+        gains = ", ".join(f"{g:.3f}" for g in d["null_gains"])
+        lines.append(f"| {name} | {d['n']} | {'-' if d['threshold'] is None else format(d['threshold'], '.3f')} | "
+                     f"{'-' if d['exceedance'] is None else format(d['exceedance'], '.3f')} | {gains or '-'} |")
+    lines += ["", "Method thresholds (calibration.yaml): held-out reduction > "
+              + ", ".join(f"{k} {v:.3f}" for k, v in (t.get("reduction_thresholds") or {}).items())
+              + f"; pooled {t['reduction_threshold']:.3f} (comparison); structure <= "
+              f"{t['structure_threshold_percent']:.2f} % of peak.", ""]
+    s = r.get("seconds_per_job") or {}
     if s:
-        lines += [f"Time per case (base fit + diagnosis, one process on the shared 2-core machine): mean "
-                  f"{s['mean']:.0f} s, max {s['max']:.0f} s; diagnosis alone mean {s['diagnosis_mean']:.0f} s, max "
-                  f"{s['diagnosis_max']:.0f} s.", ""]
-    lines += ["## Confusion matrix (truth -> verdict)", "", "| truth | verdict | cases |", "|---|---|---|"]
-    lines += [f"| {c['truth']} | {c['predicted']} | {c['n']} |" for c in r["confusion"]]
-    lines += ["", "## Cases", "",
-              "| case | truth | size | noise [N] | verdict | probe rank | held-out RMS before -> after [% peak] | recovery [% error] |",
-              "|---|---|---|---|---|---|---|---|"]
+        lines += [f"Time per job (one process, nice 10, on the shared 2-core machine): mean {s['mean']:.0f} s, max "
+                  f"{s['max']:.0f} s over {s['jobs']} jobs ({r['machine']}).", ""]
+    lines += ["## Cases", "",
+              "| case | truth | size | verdict | oracle gain (a-priori / refit) | detectable | probe rank | "
+              "held-out RMS before -> after [% peak] |", "|---|---|---|---|---|---|---|---|"]
     for c in r["cases"]:
+        o = c.get("oracle")
+        gain = "-" if not o else f"{_pct(o['gain'])} ({_pct(o['apriori_gain'])} / {_pct(o['refit_gain'])})"
+        size = "-" if not c["sweep"] else _size(c["sweep"]["size"], c["sweep"]["unit"])
         after = "-" if c["after_rms_percent"] is None else f"{c['after_rms_percent']:.2f}"
-        rec = ", ".join(f"{k.split('.', 1)[1]} {v['error_percent']:+.0f}" for k, v in c["recovery"].items()) or "-"
-        lines.append(f"| {c['name']} | {c['truth']} | {c['size'] or '-'} | {c['noise_n']:g} | {c['predicted']}"
-                     f"{'' if c['correct'] else ' (wrong)'} | {c['probe_rank_of_truth'] or '-'} | "
-                     f"{c['before_rms_percent']:.2f} -> {after} | {rec} |")
-    lines += ["", "## Findings as written", ""] + [f"- **{c['name']}**: {c['finding']}" for c in r["cases"]]
+        lines.append(f"| {c['name']} | {c['truth']} | {size} | {c['predicted']}{'' if c['correct'] else ' (wrong)'} | "
+                     f"{gain} | {c.get('detectable', '-')} | {c['probe_rank_of_truth'] or '-'} | "
+                     f"{c['before_rms_percent']:.2f} -> {after} |")
     return "\n".join(lines) + "\n"
+
+
+def power_figure(result: dict, path) -> None:
+    """Detection power against size per extension, development and final seeds, with 95 % intervals."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    names = sorted(set(result["detection_power"]) | set(result["final"]["detection_power"]))
+    columns = max(1, min(4, len(names)))
+    rows = max(1, -(-len(names) // columns))
+    fig, axes = plt.subplots(rows, columns, figsize=(3.6 * columns, 3.0 * rows), squeeze=False)
+    for ax in axes.flat[len(names):]:
+        ax.set_visible(False)
+    for ax, name in zip(axes.flat, names):
+        for part, label, marker in ((result, "development", "o"), (result["final"], "final", "s")):
+            cells = part["detection_power"].get(name)
+            if not cells:
+                continue
+            scale = 1000.0 if cells[0]["unit"] == "s" else 1.0
+            x = np.array([c["size"] for c in cells]) * scale
+            y = np.array([c["rate"] for c in cells]) * 100
+            lo = y - np.array([c["interval95"][0] for c in cells]) * 100
+            hi = np.array([c["interval95"][1] for c in cells]) * 100 - y
+            ax.errorbar(x, y, yerr=[lo, hi], marker=marker, capsize=3, label=f"detected ({label})")
+            ident = np.array([c["identified"] / c["n"] for c in cells]) * 100
+            ax.plot(x, ident, marker=marker, linestyle=":", label=f"named right ({label})")
+        unit = (result["detection_power"].get(name) or result["final"]["detection_power"][name])[0]["unit"]
+        shown = {"s": "ms", "1": "dimensionless", "N/m^2": "N/m²"}.get(unit, unit)
+        ax.set_xscale("log")
+        ax.set_ylim(-5, 105)
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel(f"size [{shown}]", fontsize=8)
+        ax.set_ylabel("share of cases [%]", fontsize=8)
+        ax.tick_params(labelsize=7)
+        ax.grid(alpha=0.3)
+    axes.flat[0].legend(fontsize=6, loc="upper left")
+    fig.suptitle("Diagnosis benchmark: detection power against effect size (95 % Clopper-Pearson intervals)",
+                 fontsize=9)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110, metadata={"Software": None})
+    plt.close(fig)
 
 
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    parser.add_argument("folder")
-    parser.add_argument("--results", default=str(HERE), help="where results.md and results.json go")
+    parser.add_argument("folder", help="the workflow's out folder (cases/<case>/<arm>.json)")
+    parser.add_argument("--results", default=str(HERE), help="where results.json, results.md and power.png go")
+    parser.add_argument("--preamble", help="a markdown file put at the top of results.md (what ran, why)")
     args = parser.parse_args(argv)
-    from pipeline.adapters.diagnosis import thresholds as read_thresholds
-    thresholds = read_thresholds(ROOT / "pipeline" / "diagnosis" / "calibration.yaml")
-    result = score(args.folder, thresholds=thresholds)
-    if thresholds.get("reduction_thresholds"):        # the pooled rule, for comparison (docs/diagnosis.md)
-        pooled = score(args.folder, thresholds={k: v for k, v in thresholds.items() if k != "reduction_thresholds"})
-        result["pooled_threshold_rule"] = {k: pooled[k] for k in (
-            "top1_accuracy", "null_false_positive_rate", "out_of_library_unexplained_rate",
-            "held_out_error_reduced_on_every_correct_detection")}
-        result["pooled_threshold_rule"]["verdicts"] = {c["name"]: c["predicted"] for c in pooled["cases"]}
+    from pipeline.adapters import files
+
+    result = score(args.folder)
     out = Path(args.results)
-    (out / "results.json").write_text(json.dumps(result, indent=1, default=lambda v: None if (
-        isinstance(v, float) and math.isnan(v)) else str(v)))
-    (out / "results.md").write_text(markdown(result))
-    print(markdown(result))
+    preamble = Path(args.preamble).read_text() if args.preamble else ""
+    files.write_json(out / "results.json", result)
+    (out / "results.md").write_text(markdown(result, preamble=preamble))
+    power_figure(result, out / "power.png")
+    print(f"{out / 'results.md'}: {len(result['cases'])} scored cases")
     return 0
 
 

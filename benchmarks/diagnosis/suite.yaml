@@ -1,40 +1,95 @@
-# The diagnosis benchmark's two suites (benchmarks/diagnosis/run.py). Every case: 3 landings
-# (drop01 fitted, drop02-03 held out), plate noise SD noise_n [N] (default 2 N), nuisance on
-# (benchmarks/diagnosis/cases.py). The calibration suite (nulls only, its own seeds) sets the
-# thresholds (pipeline/diagnosis/calibration.yaml); the scored suite uses other seeds.
+# The diagnosis benchmark's cases (benchmarks/diagnosis/suite.py expands them; docs/diagnosis.md,
+# "Benchmark"). Every case: 3 landings (drop01 fitted, drop02-03 held out), plate noise noise_n [N]
+# (default 2 N), the nuisance of benchmarks/diagnosis/cases.py on.
+#
+# Three seed ranges, never mixed:
+# * calibration: null subjects only. They set the method's thresholds
+#   (pipeline/diagnosis/calibration.yaml, python -m benchmarks.diagnosis.calibrate) and the oracle's
+#   null distribution (the same oracle search on subjects with nothing missing).
+# * development: the range a design is tried on, as often as wanted.
+# * final: run once a design is frozen (the commit in design_commit); its numbers are reported beside the
+#   development ones, never used to choose anything.
+# Case names are <range>-<kind>-...: none collides with a subject name (S01, opencap-s5).
+ranges:
+  calibration: {seeds_from: 1000}
+  development: {seeds_from: 20000}
+  final: {seeds_from: 70000}
+# The commit whose method the final range measures (the baseline: the method as merged before the
+# benchmark became an instrument; pipeline/diagnosis/ unchanged since).
+design_commit: 7b3acf5
 calibration:
-  seeds_from: 1000
-  nulls: 59                     # n + 1 = 60: the 95 % order statistic is the 57th value, exactly 5 % (24 gave the maximum)
-scored:
-  seeds_from: 2000
-  effects:                       # each at two sizes: small (above the noise) and large
+  nulls: 59                     # n + 1 = 60: the 95 % order statistic is the 57th value, exactly 5 %
+  oracle_nulls: 30              # of these, the first n also run the oracle arm (its null distribution)
+sweep:                          # each library extension at log-spaced sizes, from invisible to obvious
+  seeds_per_size: 2
+  extensions:
     viscera:
-      small: {mass_kg: 8.0, frequency_hz: 6.0, damping_ratio: 0.3}        # S01's concealed effect
-      large: {mass_kg: 12.0, frequency_hz: 7.0, damping_ratio: 0.2}
+      size: mass_kg
+      unit: kg
+      sizes: [1.0, 2.0, 4.0, 8.0, 14.0]               # bound 15 kg; S01 carries 8 kg
+      fixed: {frequency_hz: 6.0, damping_ratio: 0.3}
     heel_pad_bottoming:
-      small: {stiffness_n_per_m2: 1.0e+9}                                 # the library default
-      large: {stiffness_n_per_m2: 4.0e+9}
+      size: stiffness_n_per_m2
+      unit: N/m^2
+      sizes: [1.0e+8, 3.0e+8, 1.0e+9, 3.0e+9, 1.0e+10]  # library default 1e9
+      fixed: {}
     heel_pad_hysteresis:
-      small: {fraction: 0.3}                                              # default
-      large: {fraction: 0.6}
+      size: fraction
+      unit: "1"
+      sizes: [0.05, 0.1, 0.2, 0.4, 0.8]                 # bound 0.9; default 0.3
+      fixed: {}
     torque_onset:
-      small: {delay_s: 0.02}
-      large: {delay_s: 0.04}                                              # default
+      size: delay_s
+      unit: s
+      sizes: [0.005, 0.01, 0.02, 0.04, 0.08]            # bound 0.1 s; default 0.04 s
+      fixed: {}
     arm_mass:
-      small: {mass_kg: 4.0}
-      large: {mass_kg: 8.4}                                               # default (9.88 % of 85 kg)
+      size: mass_kg
+      unit: kg
+      sizes: [0.5, 1.0, 2.0, 4.0, 8.4]                  # default 8.4 kg (9.88 % of 85 kg)
+      fixed: {}
     cubic_coupling:
-      small: {stiffening: 0.5}
-      large: {stiffening: 2.0}
+      size: stiffening
+      unit: "1"
+      sizes: [0.1, 0.3, 1.0, 3.0, 10.0]                 # bound 10; default 1
+      fixed: {}
     plate_dynamics:
-      small: {response_time_s: 1.989e-4}                                  # an 800 Hz plate
-      large: {response_time_s: 3.979e-4}                                  # a 400 Hz plate
-  noise_sweep:                   # the large bottoming case again at more plate noise [N]
-    effect: heel_pad_bottoming
-    size: large
-    noise_n: [20.0, 60.0]
-  out_of_library: [forefoot_fat_pad, hamstring_mass, forefoot_fat_pad_large, hamstring_mass_large]
-  nulls: 9
-quick:                           # --quick: a few cases of the scored suite
-  cases: [E01, E03, E05, O01, N01, N02]
-  calibration_nulls: 4
+      size: response_time_s
+      unit: s
+      # natural frequency 1500, 900, 550, 330, 200 Hz (tau = 1 / (2 pi f); bound 1.06e-3 s = 150 Hz)
+      sizes: [1.061e-4, 1.768e-4, 2.894e-4, 4.823e-4, 7.958e-4]
+      fixed: {}
+nulls:
+  model: 30                     # model-level nulls per range (cases.py): the false-positive rate's n
+out_of_library:                 # cases.py RIDERS_OUT_OF_LIBRARY, one seed each per range
+  kinds: [forefoot_fat_pad, hamstring_mass, forefoot_fat_pad_large, hamstring_mass_large]
+pairs:                          # two effects at once (truth: both names)
+  - {heel_pad_bottoming: {stiffness_n_per_m2: 3.0e+9}, viscera: {mass_kg: 8.0, frequency_hz: 6.0, damping_ratio: 0.3}}
+  - {heel_pad_hysteresis: {fraction: 0.4}, torque_onset: {delay_s: 0.04}}
+# Subsets (python -m benchmarks.diagnosis --subset NAME; --quick is --subset quick): each key
+# overrides the full suite's; a subset's cases are the full suite's cases of the same names and seeds,
+# so a subset's records are reused when more is run into the same folder.
+subsets:
+  quick:                        # checks the instrument end to end in 10 minutes on 2 idle cores
+    extensions: {heel_pad_bottoming: [1.0e+8, 1.0e+9, 1.0e+10]}
+    seeds_per_size: 1
+    model_nulls: 2
+    calibration_nulls: 0
+    oracle_nulls: 2
+    out_of_library: []
+    pairs: 0
+  session:                      # what fitted in one working session on a shared machine (results.md)
+    extensions:
+      viscera: [1.0, 4.0, 14.0]
+      heel_pad_bottoming: [1.0e+8, 1.0e+9, 1.0e+10]
+      heel_pad_hysteresis: [0.05, 0.2, 0.8]
+      torque_onset: [0.005, 0.02, 0.08]
+      arm_mass: [0.5, 2.0, 8.4]
+      cubic_coupling: [0.1, 1.0, 10.0]
+      plate_dynamics: [1.061e-4, 2.894e-4, 7.958e-4]
+    seeds_per_size: 1
+    model_nulls: 8
+    calibration_nulls: 0
+    oracle_nulls: 4
+    out_of_library: [forefoot_fat_pad_large, hamstring_mass_large]
+    pairs: 0

@@ -1,0 +1,111 @@
+"""The benchmark's case specs from suite.yaml: one mapping per case, deterministic in its seed.
+
+A spec is what cases.build_case reads (name, seed, extension, out_of_library, nuisance, noise_n)
+plus what the scorer groups by: range (calibration | development | final), kind (null | sweep |
+pair | out_of_library), and for a sweep case its extension, size index
+and size in the extension's own unit. The oracle arm runs on every case with an effect, and on the
+first ``oracle_nulls`` calibration nulls (one job per null and extension: the oracle's null
+distribution).
+
+Names: ``<range>-<kind>-...`` (dev-sweep-viscera-z3-r1, fin-null-r07, cal-null-r12): none collides with a subject's name.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+HERE = Path(__file__).resolve().parent
+PREFIX = {"calibration": "cal", "development": "dev", "final": "fin"}
+# seeds within a range: calibration nulls from its start; the scored kinds each in their own block
+BLOCK = {"sweep": 0, "pair": 5000, "out_of_library": 6000, "null": 7000}
+
+
+def load(path=HERE / "suite.yaml") -> dict:
+    return yaml.safe_load(Path(path).read_text())
+
+
+def _sweep(suite: dict, extensions: dict, seeds_per_size: int, prefix: str, start: int) -> list:
+    out = []
+    for e_index, (name, sweep) in enumerate(suite["sweep"]["extensions"].items()):
+        if name not in extensions:
+            continue
+        for z, size in enumerate(sweep["sizes"]):
+            if size not in extensions[name]:
+                continue
+            for r in range(seeds_per_size):
+                seed = start + BLOCK["sweep"] + 100 * e_index + 10 * z + r
+                out.append({"name": f"{prefix}-sweep-{name}-z{z + 1}-r{r + 1}", "seed": seed, "kind": "sweep",
+                            "extension": {name: {**sweep["fixed"], sweep["size"]: size}},
+                            "sweep": {"extension": name, "size_index": z, "size": size, "parameter": sweep["size"],
+                                      "unit": sweep["unit"]}, "nuisance": True})
+    return out
+
+
+def full_subset(suite: dict) -> dict:
+    """The whole suite in the form of a subset (suite.yaml ``subsets``)."""
+    return {"extensions": {n: s["sizes"] for n, s in suite["sweep"]["extensions"].items()},
+            "seeds_per_size": suite["sweep"]["seeds_per_size"], "model_nulls": suite["nulls"]["model"],
+            "calibration_nulls": suite["calibration"]["nulls"],
+            "oracle_nulls": suite["calibration"]["oracle_nulls"], "out_of_library": suite["out_of_library"]["kinds"],
+            "pairs": len(suite["pairs"])}
+
+
+def subset_of(suite: dict, name: str | None) -> dict:
+    """A named subset (suite.yaml ``subsets``: quick, ...) over the full suite; None: everything. A
+    subset's cases are the full suite's cases of the same names and seeds."""
+    full = full_subset(suite)
+    if name is None:
+        return full
+    if name not in suite["subsets"]:
+        raise SystemExit(f"benchmarks/diagnosis/suite.yaml: subsets.{name}: expected one of "
+                         f"{', '.join(suite['subsets'])}")
+    return {**full, **suite["subsets"][name]}
+
+
+def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -> list[dict]:
+    """Every case spec of range ``which`` (calibration | development | final) in ``subset``."""
+    suite = suite or load()
+    prefix, start = PREFIX[which], int(suite["ranges"][which]["seeds_from"])
+    q = subset_of(suite, subset)
+    if which == "calibration":
+        n = max(q["calibration_nulls"], q["oracle_nulls"])
+        return [{"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + k, "kind": "null", "nuisance": True,
+                 "range": which, "oracle_null": k < q["oracle_nulls"]} for k in range(n)]
+    out = _sweep(suite, q["extensions"], q["seeds_per_size"], prefix, start)
+    for k, pair in enumerate(suite["pairs"][: q["pairs"]]):
+        out.append({"name": f"{prefix}-pair-r{k + 1:02d}", "seed": start + BLOCK["pair"] + k, "kind": "pair",
+                    "extension": pair, "nuisance": True})
+    for kind in q["out_of_library"]:
+        k = suite["out_of_library"]["kinds"].index(kind)
+        out.append({"name": f"{prefix}-ool-{kind}", "seed": start + BLOCK["out_of_library"] + k,
+                    "kind": "out_of_library", "out_of_library": kind, "nuisance": True})
+    for k in range(q["model_nulls"]):
+        out.append({"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + BLOCK["null"] + k, "kind": "null",
+                    "nuisance": True})
+    for spec in out:
+        spec["range"] = which
+    return out
+
+
+def all_cases(*, subset: str | None = None, ranges=("calibration", "development", "final")) -> dict:
+    """name -> spec over ``ranges``."""
+    suite = load()
+    return {c["name"]: c for which in ranges for c in cases(which, subset=subset, suite=suite)}
+
+
+def jobs(*, subset: str | None = None, ranges=("development", "final"), recalibrate: bool = False) -> list[tuple]:
+    """(case name, arm) of every job: the method arm on every case, the oracle arm on every case with an effect (arm "oracle") and on the
+    oracle calibration nulls (one arm "oracle-<extension>" per library extension). The calibration
+    nulls' method arm (what calibrate.py derives the thresholds from) only with ``recalibrate``."""
+    from model.library import EXTENSIONS
+
+    out = []
+    for name, spec in all_cases(subset=subset, ranges=("calibration",) + tuple(ranges)).items():
+        if spec["range"] != "calibration" or recalibrate:
+            out.append((name, "method"))
+        if spec.get("extension") or spec.get("out_of_library"):
+            out.append((name, "oracle"))
+        if spec.get("oracle_null"):
+            out += [(name, f"oracle-{e}") for e in EXTENSIONS]
+    return out
