@@ -1,4 +1,4 @@
-"""Speed of the fit stage for one subject (issue 9: 60 s or less on this 2-core machine).
+"""Speed of the fit stage for one subject (target: 60 s or less on this 2-core machine).
 
 Writes two synthetic landings of the seed subject (tests/support/fit_inputs.py:
 known parameters, 20 N plate noise, a sub-sample touchdown) and runs

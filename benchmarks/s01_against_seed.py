@@ -1,4 +1,4 @@
-"""S01 as the pipeline measures it, beside the seed's reported numbers (issue 8).
+"""S01 as the pipeline measures it, beside the seed's reported numbers.
 
     .venv/bin/python benchmarks/s01_against_seed.py [--processed processed/S01] [--figure docs/s01-against-seed.png]
 

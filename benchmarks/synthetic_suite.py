@@ -1,4 +1,4 @@
-"""Scale benchmark of the synthetic-subject generator (issue 8): a suite of 50
+"""Scale benchmark of the synthetic-subject generator: a suite of 50
 subjects (pipeline/synthetic/specs/suite-benchmark.yaml) written to a temporary
 folder, each with 2 landings (C3D), a static trial and 6 + 6 impact tests (QTM).
 

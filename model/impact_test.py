@@ -34,7 +34,7 @@ such test: the same components, so the couplings are the subject's own.
   half the seed's 4615 N at any plausible stamping speed: the thigh's mass
   behind the knee is part of the stamp.
 
-It lives in model/ because the fit stage (issue 9) simulates the model side of
+It lives in model/ because the fit stage (docs/fit.md) simulates the model side of
 Table 4 with fitted couplings through it: a pure mapping-to-mapping function
 beside the model it describes, with no pipeline import (model/ imports none).
 """

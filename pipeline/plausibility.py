@@ -1,4 +1,4 @@
-"""Gates for data that parse fine but cannot be right (issue 11).
+"""Gates for data that parse fine but cannot be right (docs/data.md).
 
 A unit mix-up, a byte flipped in a binary file, a column scaled by 1000 or a
 typed-in 550 kg all read without error and then give plausible-looking wrong

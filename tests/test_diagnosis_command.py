@@ -14,11 +14,9 @@ import pandas as pd
 import pytest
 import yaml
 
-pytest.importorskip("pipeline.fit.staged", reason="the fit stage (issue 9) is not merged yet")
-
-from benchmarks.diagnosis.cases import build_case  # noqa: E402
-from pipeline.adapters import files  # noqa: E402
-from pipeline.fit.staged import staged_fit  # noqa: E402
+from benchmarks.diagnosis.cases import build_case
+from pipeline.adapters import files
+from pipeline.fit.staged import staged_fit
 
 REPO = Path(__file__).resolve().parents[1]
 

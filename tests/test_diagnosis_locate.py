@@ -162,7 +162,6 @@ def test_decision_with_a_threshold_per_extension():
 
 
 def test_the_mismatch_window_is_the_run_of_bins_around_the_peak():
-    pytest.importorskip("pipeline.fit.engine", reason="the stage imports the fit engine")
     from pipeline.diagnosis.stage import _hot_bins
     residual = np.where((TIME >= 0.060) & (TIME < 0.090), 0.4, 0.0) + np.where(TIME > 0.15, -0.1, 0.0)
     residual[int(0.075 * RATE_HZ)] = 0.5

@@ -5,8 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-pytest.importorskip("pipeline.fit.engine", reason="the fit stage (issue 9) is not merged yet")
-from pipeline.diagnosis.probe import projector, score, signature_match  # noqa: E402
+from pipeline.diagnosis.probe import projector, score, signature_match
 
 
 def _setup(seed=0, n=300, k=6):

@@ -10,11 +10,9 @@ from pathlib import Path
 
 import pytest
 
-pytest.importorskip("pipeline.fit.engine", reason="the fit stage (issue 9) is not merged yet")
-
-from benchmarks.diagnosis.cases import build_case  # noqa: E402
-from pipeline.adapters.diagnosis import thresholds  # noqa: E402
-from pipeline.diagnosis import stage  # noqa: E402
+from benchmarks.diagnosis.cases import build_case
+from pipeline.adapters.diagnosis import thresholds
+from pipeline.diagnosis import stage
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -6,10 +6,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-pytest.importorskip("model.impact_test")
-
-from model.files import read_parameter_file  # noqa: E402
-from pipeline.fit import impact_tests  # noqa: E402
+from model.files import read_parameter_file
+from pipeline.fit import impact_tests
 
 SEED = Path(__file__).resolve().parents[1] / "model" / "params" / "pain_challis_2006.yaml"
 SUMMARY = {"magnitude_mean_cm": 1.8, "magnitude_sd_cm": 0.2, "peak_frequencies_hz": [14.0, 28.0, 50.0],

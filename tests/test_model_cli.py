@@ -74,7 +74,7 @@ def test_cli_takes_a_touchdown_state_from_its_own_file(tmp_path):
                                         "got nothing (missing)")
 
 
-# --- issue 11: one line instead of a traceback, checked before simulating ---------
+# --- bad input: one line instead of a traceback, checked before simulating ---------
 
 def _one_line(completed, *fragments):
     assert completed.returncode == 2, completed.stderr

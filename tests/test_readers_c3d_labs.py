@@ -1,4 +1,4 @@
-"""C3D files real labs write (issue 11 section 3) and hostile C3D headers (section 2)."""
+"""C3D files real labs write and hostile C3D headers."""
 from __future__ import annotations
 
 import struct

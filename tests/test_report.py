@@ -1,5 +1,5 @@
-"""The PDF validation report, read back as text with pypdf: sections in issue 9's
-order, tables with their units and formatted numbers, plain "not available"
+"""The PDF validation report, read back as text with pypdf: sections in the
+report's order, tables with their units and formatted numbers, plain "not available"
 statements where a subject lacks something, every page with content, and
 byte-identical reruns. Built from the workflow test's run (tests/conftest.py)
 plus fit-stage outputs in the contract's layout (tests/support/fit_fixture.py)."""

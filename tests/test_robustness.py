@@ -1,4 +1,4 @@
-"""Issue 11: real and hostile input. Each case of the issue, through the command line
+"""Real and hostile input. Each case, through the command line
 (in-process), so the test sees exactly the one line a user sees."""
 from __future__ import annotations
 

@@ -20,7 +20,6 @@ def test_profile_parses_and_names_the_slurm_executor():
 
 
 def test_dry_run_with_the_profile_plans_the_jobs(tmp_path):
-    pytest.importorskip("snakemake_executor_plugin_slurm")
     shutil.copytree(REPO / "raw" / "opencap-s5", tmp_path / "raw" / "opencap-s5")
     (tmp_path / "config").mkdir()
     (tmp_path / "config" / "config.yaml").write_text(yaml.safe_dump({"subjects": ["opencap-s5"]}))

@@ -194,7 +194,7 @@ def test_landmark_and_com_velocities_at_touchdown(roundtrip, subject):
         estimate = sum(m * ((1 - f) * np.array(velocities[a]) + f * np.array(velocities[b]))
                        for m, a, b, f in COM_MODEL.values())
         assert landing["com_velocity_touchdown_m_per_s"] == pytest.approx(estimate, abs=4 * se)
-        # and the touchdown speed is the model's within 2 % (issue 7): the estimate's fractions are not
+        # and the touchdown speed is the model's within 2 %: the estimate's fractions are not
         # this subject's, which shows in the horizontal velocity (docs/synthetic.md)
         assert landing["com_velocity_touchdown_m_per_s"][1] == pytest.approx(
             truth["com_velocity_touchdown_m_per_s"][1], rel=0.02)

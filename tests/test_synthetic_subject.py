@@ -20,6 +20,7 @@ from pipeline.synthetic.geometry import RestGeometry, marker_point, simulated_ma
 from pipeline.synthetic.subject import _rng, _touchdown
 from pipeline.synthetic.truth import truth_parameters
 from pipeline.synthetic import trials
+from tests.support.reference_env import in_reference_environment, same_c3d, same_text_table, same_tree
 
 REPO = Path(__file__).resolve().parents[1]
 SPEC_PATH = REPO / "pipeline" / "synthetic" / "specs" / "S01.yaml"
@@ -161,12 +162,28 @@ def regenerated(tmp_path_factory):
     return out
 
 
-def test_regenerating_s01_gives_the_committed_bytes(regenerated):
+def test_regenerating_s01_gives_the_committed_files(regenerated):
+    """By value everywhere (round-off across numpy, scipy, BLAS and CPUs moves only last digits:
+    answer-key numbers to 1e-9 relative, a million times below the 2 N plate noise on a 14 kN peak;
+    text tables to one unit of the last printed decimal; C3D to its storage resolution); byte for
+    byte in the reference environment (constraints.txt), where the committed files were made."""
     committed = sorted(p.name for p in (REPO / "raw" / "S01").iterdir())
     assert sorted(p.name for p in (regenerated / "S01").iterdir()) == committed
+    answer = SPEC_PATH.with_name("S01.answer.yaml")
+    assert same_tree(yaml.safe_load((regenerated / "S01.answer.yaml").read_text()),
+                     yaml.safe_load(answer.read_text()), rel=1e-9) == []
     for name in committed:
-        assert (regenerated / "S01" / name).read_bytes() == (REPO / "raw" / "S01" / name).read_bytes(), name
-    assert (regenerated / "S01.answer.yaml").read_bytes() == SPEC_PATH.with_name("S01.answer.yaml").read_bytes()
+        mine, theirs = regenerated / "S01" / name, REPO / "raw" / "S01" / name
+        if name.endswith(".c3d"):
+            assert same_c3d(mine, theirs) == [], name
+        elif name.endswith(".yaml"):
+            assert same_tree(yaml.safe_load(mine.read_text()), yaml.safe_load(theirs.read_text()), rel=1e-9) == []
+        else:
+            assert same_text_table(mine.read_text(), theirs.read_text()) == [], name
+    if in_reference_environment():
+        for name in committed:
+            assert (regenerated / "S01" / name).read_bytes() == (REPO / "raw" / "S01" / name).read_bytes(), name
+        assert (regenerated / "S01.answer.yaml").read_bytes() == answer.read_bytes()
 
 
 def test_raw_s01_is_small():

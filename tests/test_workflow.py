@@ -148,7 +148,7 @@ def test_typo_in_config_names_the_key(tmp_path):
     assert "forces.contact_treshold_n: expected one of the known keys" in result.stderr
 
 
-# --- issue 11: lost outputs and stale outputs under an already built subject ---------
+# --- lost outputs and stale outputs under an already built subject ---------
 
 def test_every_documented_output_is_rebuilt_when_missing(workflow_run):
     """After Ctrl-C Snakemake deletes the outputs of running jobs; intermediate files

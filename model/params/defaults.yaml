@@ -25,7 +25,7 @@ from_seed:
   - kind: default
     source: >-
       FITTED to the seed subject's landing (benchmarks/paper_reproduction.py --fit), not to
-      this subject: a starting value for the fit stage (issue 9)
+      this subject: a starting value for the fit stage (docs/fit.md)
     addresses: [ankle_torque.initial_torque_n_m, knee_torque.initial_torque_n_m,
                 hip_torque.initial_torque_n_m, heel.normal.a, metatarsal_heads.normal.a]
   - kind: default

@@ -97,7 +97,7 @@ def check_trial_files(path, document) -> None:
 
     Checked when the workflow is parsed: a mistyped name under an already built
     subject would otherwise leave Snakemake with outputs and no input to compare
-    them with, and it reused the stale results (issue 11).
+    them with, and it reused the stale results.
     """
     folder = Path(path).parent
     inside = folder.resolve()

@@ -1,4 +1,4 @@
-"""Diagnosis of missing physics (issue 10, docs/diagnosis.md): locate where the
+"""Diagnosis of missing physics (docs/diagnosis.md): locate where the
 fitted base model and the recording differ, rank the physics library's
 extensions by a score test, refit the best with the fit stage's engine, and
 decide out of sample whether an extension is found, nothing is missing, or

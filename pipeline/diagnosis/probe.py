@@ -36,7 +36,13 @@ def residual_vector(table_sets, trials, *, shifts, objective, n_priors: int) -> 
     return np.concatenate(parts + [np.zeros(n_priors)])
 
 
-def projector(jacobian: np.ndarray, rcond: float = 1e-8):
+# Directions of the Jacobian below this share of its largest singular value are not resolved; a
+# response whose unabsorbed part is below the same share of its length is inside the span (what is
+# left is round-off, and the score, being scale-free, would read that round-off as evidence).
+RCOND = 1e-8
+
+
+def projector(jacobian: np.ndarray, rcond: float = RCOND):
     """x -> x minus its least-squares projection on the columns of ``jacobian``."""
     u, s, _ = np.linalg.svd(np.asarray(jacobian, float), full_matrices=False)
     basis = u[:, s > rcond * (s[0] if s.size else 1.0)]
@@ -48,7 +54,7 @@ def score(residual, response, project) -> dict:
     d_perp = project(response)
     dd, rr = float(d_perp @ d_perp), float(residual @ residual)
     total = float(response @ response)
-    if dd <= 0 or rr <= 0:
+    if dd <= RCOND ** 2 * total or rr <= 0:
         return {"score": 0.0, "size_factor": 0.0, "absorbed": 1.0}
     rd = float(residual @ d_perp)
     a = -rd / dd

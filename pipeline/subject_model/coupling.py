@@ -12,7 +12,7 @@ decay gives the damped frequency f_d and the decay rate sigma; then
 w_n = sqrt((2 pi f_d)^2 + sigma^2) and zeta = sigma / w_n
 (pipeline/softtissue/decay.py). The bone held still is the impact test's
 condition (the segment is stopped by the plate and its support); in a landing
-the bone moves too, which the fit stage (issue 9) absorbs.
+the bone moves too, which the fit stage absorbs.
 """
 from __future__ import annotations
 

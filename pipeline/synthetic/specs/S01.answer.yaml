@@ -154,7 +154,7 @@ trials:
       first_contact: heel
     peak_grf_n: 13809.733891727818
     peak_grf_bw: 16.561412594264937
-    peak_grf_recorded_n: 13749.617650753375
+    peak_grf_recorded_n: 13749.617650753296
     time_of_peak_s: 0.004333333333333333
     com_velocity_touchdown_m_per_s: [0.09499215768098349, -2.9090524091296768]
     landmark_velocity_touchdown_m_per_s:
@@ -187,7 +187,7 @@ trials:
       first_contact: heel
     peak_grf_n: 13759.390019866849
     peak_grf_bw: 16.501037380664208
-    peak_grf_recorded_n: 13559.255459414615
+    peak_grf_recorded_n: 13559.255459414511
     time_of_peak_s: 0.004416666666666667
     com_velocity_touchdown_m_per_s: [0.11105532802967616, -2.9130438822351765]
     landmark_velocity_touchdown_m_per_s:
@@ -209,29 +209,29 @@ trials:
         trunk: -159.62497939587897}
   static01: {role: static, body_weight_n: 833.85}
   shank01: {role: shank_test, touchdown_s: 0.15175, speed_m_per_s: 1.706046936851402,
-    peak_grf_n: 4509.271952780744, peak_grf_recorded_n: 4507.799338902213}
+    peak_grf_n: 4509.271952780744, peak_grf_recorded_n: 4507.79933890218}
   shank02: {role: shank_test, touchdown_s: 0.15083333333333335, speed_m_per_s: 1.7198400213484495,
-    peak_grf_n: 4557.946168511819, peak_grf_recorded_n: 4549.052691058798}
+    peak_grf_n: 4557.946168511819, peak_grf_recorded_n: 4549.052691058772}
   shank03: {role: shank_test, touchdown_s: 0.15025, speed_m_per_s: 1.9135, peak_grf_n: 5259.806013470465,
-    peak_grf_recorded_n: 5232.660032672419}
+    peak_grf_recorded_n: 5232.660032672386}
   shank04: {role: shank_test, touchdown_s: 0.1535, speed_m_per_s: 1.780122365082303,
-    peak_grf_n: 4773.094310066341, peak_grf_recorded_n: 4769.037280796555}
+    peak_grf_n: 4773.094310066341, peak_grf_recorded_n: 4769.037280796529}
   shank05: {role: shank_test, touchdown_s: 0.1505, speed_m_per_s: 1.848532282701524,
-    peak_grf_n: 5021.412057157819, peak_grf_recorded_n: 5013.270505708151}
+    peak_grf_n: 5021.412057157819, peak_grf_recorded_n: 5013.270505708123}
   shank06: {role: shank_test, touchdown_s: 0.15258333333333332, speed_m_per_s: 1.7978664878158848,
-    peak_grf_n: 4837.480964657499, peak_grf_recorded_n: 4818.765427113721}
+    peak_grf_n: 4837.480964657499, peak_grf_recorded_n: 4818.765427113689}
   thigh01: {role: thigh_test, touchdown_s: 0.152, speed_m_per_s: 4.1925, peak_grf_n: 6784.575613086593,
-    peak_grf_recorded_n: 6550.284612343082}
+    peak_grf_recorded_n: 6550.284612343046}
   thigh02: {role: thigh_test, touchdown_s: 0.15175, speed_m_per_s: 3.6761182026935852,
-    peak_grf_n: 5714.676961751778, peak_grf_recorded_n: 5526.462971834106}
+    peak_grf_n: 5714.676961751778, peak_grf_recorded_n: 5526.462971834067}
   thigh03: {role: thigh_test, touchdown_s: 0.15283333333333332, speed_m_per_s: 4.075810270166897,
-    peak_grf_n: 6540.12684036328, peak_grf_recorded_n: 6365.252275401397}
+    peak_grf_n: 6540.12684036328, peak_grf_recorded_n: 6365.2522754013535}
   thigh04: {role: thigh_test, touchdown_s: 0.15383333333333332, speed_m_per_s: 4.072666581613638,
-    peak_grf_n: 6533.542577292866, peak_grf_recorded_n: 6477.6561848716865}
+    peak_grf_n: 6533.542577292866, peak_grf_recorded_n: 6477.656184871663}
   thigh05: {role: thigh_test, touchdown_s: 0.15041666666666667, speed_m_per_s: 3.989131888582044,
-    peak_grf_n: 6357.290857342568, peak_grf_recorded_n: 6280.418713201114}
+    peak_grf_n: 6357.290857342568, peak_grf_recorded_n: 6280.4187132010775}
   thigh06: {role: thigh_test, touchdown_s: 0.15066666666666667, speed_m_per_s: 4.115219066922118,
-    peak_grf_n: 6622.358164254088, peak_grf_recorded_n: 6612.865475992593}
+    peak_grf_n: 6622.358164254088, peak_grf_recorded_n: 6612.865475992552}
 softtissue:
   shank:
     magnitude_m: 0.018526539138815846
