@@ -3,7 +3,7 @@
 The home is ``workflow/schemas/config.schema.yaml``: it validates
 ``config/config.yaml``, documents each key with its unit, and holds its default.
 Function defaults, command-line defaults and reader defaults all come from
-here, so no layer can silently keep an older number (issue 11: a reader's fixed
+here, so no layer can silently keep an older number (a reader's fixed
 20 N COP cutoff made a lower ``cop_threshold_n`` do nothing). A run changes a
 setting in ``config/config.yaml``; the workflow passes it to every command.
 """

@@ -1,5 +1,5 @@
-"""Spectral peaks judged against the noise floor as well as the largest peak
-(issue 9): a shank test whose modes share one damping ratio keeps its 28 Hz
+"""Spectral peaks judged against the noise floor as well as the largest peak:
+a shank test whose modes share one damping ratio keeps its 28 Hz
 mode, and pure noise shows no peak at the stated false-peak rate."""
 import numpy as np
 import pytest

@@ -1,7 +1,7 @@
 """The PDF validation report: pure functions from loaded outputs to A4 pages.
 
-:func:`subject_report` lays out ``reports/<subject>/validation.pdf`` (sections in
-issue 9's order, one module each) and :func:`summary_report` ``reports/summary.pdf``.
+:func:`subject_report` lays out ``reports/<subject>/validation.pdf`` (numbered
+sections, one module each) and :func:`summary_report` ``reports/summary.pdf``.
 Both return matplotlib figures, one a page; pipeline.adapters.report loads the
 processed files into :mod:`pipeline.report.data` containers and writes the PDF.
 """

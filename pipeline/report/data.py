@@ -91,7 +91,7 @@ class SubjectData:
     model_provenance: object | None = None           # model/provenance.json
     filmstrip: np.ndarray | None = None              # the simulate stage's filmstrip, RGB
     fit: Fit | None = None
-    diagnosis: dict | None = None                    # diagnosis.json (issue 10)
+    diagnosis: dict | None = None                    # diagnosis.json
     diagnosis_figure: np.ndarray | None = None       # diagnosis/before_after.png, RGB
 
     def trials_with_role(self, *roles) -> list:

@@ -1,4 +1,4 @@
-"""Section 10, what is missing: the diagnosis stage's verdict (issue 10) when it has
+"""Section 10, what is missing: the diagnosis stage's verdict when it has
 run (the finding, where the residual lies, every refitted candidate against its
 calibrated threshold, the held-out fit before and after, the figure), and every
 piece of this report that could not be filled, in one list."""
@@ -90,7 +90,7 @@ def add(doc, subject: SubjectData, run, absent: list) -> list:
     if diagnosis is None:
         doc.notice("the diagnosis stage has not run (processed/"
                    f"{subject.name}/diagnosis.json absent): it will locate where simulation and recording differ, "
-                   "name the physics the model leaves out, add it and refit (issue 10).")
+                   "name the physics the model leaves out, add it and refit (see docs/diagnosis.md).")
     else:
         _diagnosis(doc, diagnosis, subject.diagnosis_figure)
     doc.heading("Not available in this report")

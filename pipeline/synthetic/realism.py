@@ -23,7 +23,7 @@ from pipeline.synthetic.plate import PlateAcquisition, PlateSpec, acquire_plate,
 @dataclass(frozen=True)
 class MarkerRealism:
     """Marker capture. rate_hz 240: the seed's Qualisys ProReflex (seed
-    Methods). noise_sd_m 0.5 mm per coordinate: the issue's figure, an
+    Methods). noise_sd_m 0.5 mm per coordinate: our chosen figure, an
     estimate within the sub-millimetre random error reviewed by Chiari et al.
     (2005, Gait Posture 21:197-211). Gaps (estimates): 0.1 per marker per
     second, 2-8 samples long (8 ms-33 ms at 240 Hz, inside the 50 ms the

@@ -62,7 +62,7 @@ truth:
     thigh_coupling.transverse.k1_n_per_m: 8.313e+4
     thigh_coupling.transverse.c_n_s_per_m: 117.6
   extensions:                           # the concealed effect: the seed suspects the trunk needs a second
-                                        # soft-tissue body (Discussion); size of the issue's example
+                                        # soft-tissue body (Discussion); size chosen as an example (estimate)
     viscera: {mass_kg: 8.0, frequency_hz: 6.0, damping_ratio: 0.3}
 lab:
   yaw_deg: 97.0                         # the subject faces lab +Y, 7 deg off (estimate; any is as real)
