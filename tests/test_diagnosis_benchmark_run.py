@@ -59,7 +59,20 @@ def test_every_case_with_an_effect_has_an_oracle_arm_and_the_nulls_do_not():
         arms.setdefault(case, set()).add(arm)
     assert all("method" in a and "oracle" in a for c, a in arms.items() if c.startswith("dev-sweep"))
     assert all(a == {"method"} for c, a in arms.items() if c.startswith("dev-null"))
-    assert all(len(a) == 7 and "method" not in a for c, a in arms.items() if c.startswith("cal-null"))
+    # the oracle's null distribution for each extension the scored cases carry (quick: bottoming only)
+    assert all(a == {"oracle-heel_pad_bottoming"} for c, a in arms.items() if c.startswith("cal-null"))
+    assert len([c for c in arms if c.startswith("cal-null")]) == load()["subsets"]["quick"]["oracle_nulls"]
+
+
+def test_the_full_suite_has_the_oracle_null_distribution_of_every_library_extension():
+    from model.library import EXTENSIONS
+
+    arms = {}
+    for case, arm in jobs(ranges=("development",)):
+        arms.setdefault(case, set()).add(arm)
+    nulls = [a for c, a in arms.items() if c.startswith("cal-null")]
+    assert len(nulls) == load()["calibration"]["oracle_nulls"]
+    assert all(a == {f"oracle-{e}" for e in EXTENSIONS} for a in nulls)
 
 
 def test_progress_line_estimates_the_time_left_from_the_pace_so_far():

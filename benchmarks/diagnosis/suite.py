@@ -94,18 +94,28 @@ def all_cases(*, subset: str | None = None, ranges=("calibration", "development"
     return {c["name"]: c for which in ranges for c in cases(which, subset=subset, suite=suite)}
 
 
-def jobs(*, subset: str | None = None, ranges=("development", "final"), recalibrate: bool = False) -> list[tuple]:
-    """(case name, arm) of every job: the method arm on every case, the oracle arm on every case with an effect (arm "oracle") and on the
-    oracle calibration nulls (one arm "oracle-<extension>" per library extension). The calibration
-    nulls' method arm (what calibrate.py derives the thresholds from) only with ``recalibrate``."""
+def oracle_extensions(specs) -> list:
+    """The library extensions whose oracle null distribution the cases ``specs`` need: those they
+    carry (a sweep's, a pair's), in the library's order."""
     from model.library import EXTENSIONS
 
+    carried = {n for spec in specs for n in (spec.get("extension") or {})}
+    return [e for e in EXTENSIONS if e in carried]
+
+
+def jobs(*, subset: str | None = None, ranges=("development", "final"), recalibrate: bool = False) -> list[tuple]:
+    """(case name, arm) of every job: the method arm on every case, the oracle arm on every case with
+    an effect (arm "oracle") and on the oracle calibration nulls (one arm "oracle-<extension>" per
+    library extension the scored cases carry: all seven in the full suite). The calibration nulls'
+    method arm (what calibrate.py derives the thresholds from) only with ``recalibrate``."""
+    specs = all_cases(subset=subset, ranges=("calibration",) + tuple(ranges))
+    needed = oracle_extensions(specs.values())
     out = []
-    for name, spec in all_cases(subset=subset, ranges=("calibration",) + tuple(ranges)).items():
+    for name, spec in specs.items():
         if spec["range"] != "calibration" or recalibrate:
             out.append((name, "method"))
         if spec.get("extension") or spec.get("out_of_library"):
             out.append((name, "oracle"))
         if spec.get("oracle_null"):
-            out += [(name, f"oracle-{e}") for e in EXTENSIONS]
+            out += [(name, f"oracle-{e}") for e in needed]
     return out

@@ -71,11 +71,13 @@ pairs:                          # two effects at once (truth: both names)
 # so a subset's records are reused when more is run into the same folder.
 subsets:
   quick:                        # checks the instrument end to end in 10 minutes on 2 idle cores
+    # (23 jobs; the oracle nulls only for the one extension swept; its figures are too few to judge the
+    # method by: 3 scored nulls bound a false-positive rate only below 63 %)
     extensions: {heel_pad_bottoming: [1.0e+8, 1.0e+9, 1.0e+10]}
     seeds_per_size: 1
-    model_nulls: 2
+    model_nulls: 3
     calibration_nulls: 0
-    oracle_nulls: 2
+    oracle_nulls: 4
     out_of_library: []
     pairs: 0
   session:                      # what fitted in one working session on a shared machine (results.md)
