@@ -39,6 +39,8 @@ from benchmarks.diagnosis.calibrate import HOME
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
 RANGES = ("development", "final")
+# named_and_improves: the share of the oracle's held-out gain the method's named refit must deliver
+RECOVERY = 0.5
 
 
 def load_records(folder) -> dict:
@@ -54,8 +56,9 @@ def load_records(folder) -> dict:
 
 
 def truth_label(answer: dict) -> str:
+    """The truth's name; two effects as their names sorted and joined with " + " (as predicted_label)."""
     if answer.get("extension"):
-        return " + ".join(answer["extension"])
+        return " + ".join(sorted(answer["extension"]))
     if answer.get("out_of_library"):
         return f"out-of-library: {answer['out_of_library']}"
     return "null"
@@ -64,7 +67,7 @@ def truth_label(answer: dict) -> str:
 def predicted_label(diagnosis: dict) -> str:
     if diagnosis["verdict"] == "extension_found":
         e = diagnosis["extension"]
-        return e if isinstance(e, str) else " + ".join(e)
+        return e if isinstance(e, str) else " + ".join(sorted(e))
     return diagnosis["verdict"]
 
 
@@ -102,6 +105,7 @@ def case_rows(records: dict, *, thresholds: dict, detect: dict) -> list:
                "probe_rank_of_truth": [ranked.index(n) + 1 if n in ranked else None for n in names],
                "before_rms_percent": diagnosis["before"]["rms_error_percent_span"],
                "after_rms_percent": (diagnosis["after"] or {}).get("rms_error_percent_span"),
+               "method_gain": method_gain(diagnosis),
                "seconds": {"base": arms["base"]["seconds"] if "base" in arms else None,
                            "method": record["seconds"]}}
         oracle = arms.get("oracle")
@@ -115,6 +119,25 @@ def case_rows(records: dict, *, thresholds: dict, detect: dict) -> list:
                                  if limits and all(t["threshold"] is not None for t in limits) else None)
         rows.append(row)
     return rows
+
+
+def method_gain(diagnosis: dict) -> float:
+    """The held-out gain the method delivers, 1 - RMS_after / RMS_before over the span (the same
+    statistic as the oracle's gain): 0 when it names nothing (its answer is then the base)."""
+    before, after = diagnosis["before"]["rms_error_percent_span"], (diagnosis["after"] or {}).get("rms_error_percent_span")
+    return 0.0 if after is None else 1.0 - after / before
+
+
+def named_and_improves(row: dict, *, recovery: float = RECOVERY) -> bool:
+    """The right name, and at least ``recovery`` of the oracle's held-out gain delivered: fails when the
+    method misnames, names nothing, or names right but its refit takes up little of what the truth
+    explains (acceptance alone only needs the extension's reduction threshold, not the oracle's gain)."""
+    oracle = (row.get("oracle") or {}).get("gain")
+    return bool(row["correct"] and oracle is not None and oracle > 0 and row["method_gain"] >= recovery * oracle)
+
+
+def _mean(values) -> float | None:
+    return float(np.mean(values)) if values else None
 
 
 def _rate(rows, test) -> dict:
@@ -145,6 +168,10 @@ def summary(rows: list) -> dict:
                           "identified": sum(r["correct"] for r in at),
                           "oracle_detectable": sum(bool(r.get("detectable")) for r in at),
                           "oracle_run": sum(r.get("detectable") is not None for r in at),
+                          "oracle": _rate([r for r in at if r.get("detectable") is not None],
+                                          lambda r: r["detectable"]),
+                          "oracle_gain_mean": _mean([r["oracle"]["gain"] for r in at if r.get("oracle")]),
+                          "method_gain_mean": _mean([r["method_gain"] for r in at]),
                           "peak_change_bw": float(np.mean([abs(e["peak_change_bw"]) for e in effects])) if effects else None,
                           "rms_change_bw": float(np.mean([e["rms_change_bw"] for e in effects])) if effects else None})
         power[name] = cells
@@ -162,9 +189,29 @@ def summary(rows: list) -> dict:
                                              if found["size"] is not None and None not in ys else None)
         mds[name] = entry
     detectable = [r for r in sweep if r.get("detectable")]
-    groups = {n: (sum(r["correct"] for r in detectable if r["sweep"]["extension"] == n),
-                  sum(1 for r in detectable if r["sweep"]["extension"] == n)) for n in EXTENSIONS}
-    identification = stats.balanced_accuracy(groups)
+    of = lambda rows, n: [r for r in rows if r["sweep"]["extension"] == n]          # noqa: E731
+    identification = stats.balanced_accuracy({n: (sum(r["correct"] for r in of(detectable, n)),
+                                                  len(of(detectable, n))) for n in EXTENSIONS})
+    improves = stats.balanced_accuracy({n: (sum(named_and_improves(r) for r in of(detectable, n)),
+                                            len(of(detectable, n))) for n in EXTENSIONS})
+    by_extension = {}
+    for name in EXTENSIONS:
+        mine, seen = of(sweep, name), of(detectable, name)
+        if not mine:
+            continue
+        judged = [r for r in mine if r.get("detectable") is not None]
+        by_extension[name] = {
+            "cases": len(mine),
+            "oracle_detectable": _rate(judged, lambda r: r["detectable"]),
+            "detected": _rate(mine, lambda r: r["detected"]),
+            "named_right": _rate(mine, lambda r: r["correct"]),
+            "detected_among_detectable": _rate(seen, lambda r: r["detected"]),
+            "named_right_among_detectable": _rate(seen, lambda r: r["correct"]),
+            "named_and_improves_among_detectable": _rate(seen, named_and_improves),
+            "detected_among_not_detectable": _rate([r for r in judged if not r["detectable"]],
+                                                   lambda r: r["detected"]),
+            "median_gain_share_among_detectable": (float(np.median([r["method_gain"] / r["oracle"]["gain"]
+                                                                    for r in seen])) if seen else None)}
     with_effect = in_library + ool
     misnamed = _rate(with_effect, lambda r: r["verdict"] == "extension_found" and r["predicted"] != r["truth"])
     fp = _rate(every_null, lambda r: r["verdict"] != "nothing_missing")
@@ -179,6 +226,8 @@ def summary(rows: list) -> dict:
               "false_positive": _rate(every_null, lambda r: r["pooled_predicted"] != "nothing_missing")}
     return {
         "identification_accuracy_detectable": identification["rate"],
+        "named_and_improves_detectable": improves["rate"],
+        "by_extension": by_extension,
         "detection_power": power,
         "minimum_detectable_size": mds,
         "null_false_positive_rate": fp["rate"],
@@ -192,7 +241,8 @@ def summary(rows: list) -> dict:
                    "model_nulls": len(nulls["model"]), "generator_nulls": len(nulls["generator"]),
                    "detectable_sweep": len(detectable),
                    "oracle_run_sweep": sum(r.get("detectable") is not None for r in sweep)},
-        "intervals": {"identification_by_extension": identification["by_group"], "misnamed": misnamed,
+        "intervals": {"identification_by_extension": identification["by_group"],
+                      "named_and_improves_by_extension": improves["by_group"], "misnamed": misnamed,
                       "null_false_positive": fp, "out_of_library_unexplained": unexplained, "top1": top1},
         "pooled_threshold_rule": pooled,
         "out_of_library": [{"name": r["name"], "truth": r["truth"], "verdict": r["predicted"],
@@ -202,12 +252,27 @@ def summary(rows: list) -> dict:
     }
 
 
+def check_calibration_seeds(seeds, ranges: dict, *, where: str) -> None:
+    """The rule of suite.yaml: thresholds come from the calibration range's seeds only. ``seeds``:
+    "first-last" (calibration.yaml's provenance) or [first, last]; refuses any seed outside
+    [calibration.seeds_from, the next range's seeds_from)."""
+    first, last = (int(v) for v in (seeds.split("-") if isinstance(seeds, str) else seeds))
+    start = int(ranges["calibration"]["seeds_from"])
+    end = min(int(r["seeds_from"]) for name, r in ranges.items() if int(r["seeds_from"]) > start)
+    if not start <= first <= last < end:
+        raise SystemExit(f"{where}: seeds: expected calibration seeds only ({start}-{end - 1}, suite.yaml ranges), "
+                         f"got {first}-{last}")
+
+
 def score(folder) -> dict:
     from benchmarks.diagnosis.suite import load
     from pipeline.adapters.diagnosis import thresholds as read_thresholds
 
     suite = load()
     thresholds = read_thresholds(HOME)
+    from pipeline.adapters import files
+    check_calibration_seeds(files.read_yaml(HOME)["provenance"]["seeds"], suite["ranges"],
+                            where=f"{HOME.relative_to(ROOT)}: provenance")
     records = load_records(folder)
     detect = oracle_thresholds(records)
     rows = case_rows(records, thresholds=thresholds, detect=detect)
@@ -219,6 +284,8 @@ def score(folder) -> dict:
         mine = [seeds[r["name"]] for r in rows if r["range"] == which]
         part["seeds"] = [min(mine), max(mine)] if mine else None
     cal = sorted(seeds[n] for n in records if n.startswith("cal-"))
+    if cal:
+        check_calibration_seeds([cal[0], cal[-1]], suite["ranges"], where=f"{folder}: the oracle's null records")
     out["oracle_null_thresholds"] = detect
     out["oracle_null_seeds"] = [cal[0], cal[-1]] if cal else None
     out["thresholds"] = thresholds
@@ -279,6 +346,8 @@ def range_markdown(r: dict, title: str) -> list:
               f"| identification accuracy among detectable cases, extensions weighted equally | "
               f"{_pct(r['identification_accuracy_detectable'])} (over "
               f"{len(i['identification_by_extension'])} extensions with a detectable case) |",
+              f"| named right and at least {RECOVERY:.0%} of the oracle's held-out gain delivered, among detectable "
+              f"cases, extensions weighted equally | {_pct(r['named_and_improves_detectable'])} |",
               f"| misnamed: a wrong library name, truth in the library or out of it | {_interval(i['misnamed'])} |",
               f"| null false-positive rate (one-sided 95 % upper bound) | {_interval(fp)}; upper bound "
               f"{_pct(fp.get('upper95'))} |"]
@@ -293,19 +362,35 @@ def range_markdown(r: dict, title: str) -> list:
               f"| the pooled reduction threshold instead (comparison): top-1; false positives | "
               f"{_interval(r['pooled_threshold_rule']['top1'])}; {_interval(r['pooled_threshold_rule']['false_positive'])} |",
               ""]
-    if i["identification_by_extension"]:
-        lines += ["Identification among detectable cases, per extension: " + ", ".join(
-            f"{n} {g['k']} of {g['n']}" for n, g in i["identification_by_extension"].items()) + ".", ""]
+    if r["by_extension"]:
+        lines += ["Per extension (sweep cases; k of n, 95 % Clopper-Pearson interval). *Detectable*: the oracle "
+                  "(the truth handed over) lowers the held-out error beyond the same search on 95 % of the "
+                  "calibration nulls; *detected*: the method's verdict is not `nothing_missing`; *named*: the "
+                  "verdict names the truth; *named and improves*: named, and the method's held-out gain at least "
+                  f"{RECOVERY:.0%} of the oracle's.", "",
+                  "| extension | cases | detectable (oracle) | detected | named right | named among detectable | "
+                  "named and improves among detectable | detected among not detectable | median method/oracle gain "
+                  "among detectable |", "|---|---|---|---|---|---|---|---|---|"]
+        for name, e in r["by_extension"].items():
+            share = e["median_gain_share_among_detectable"]
+            lines.append(f"| {name} | {e['cases']} | {_interval(e['oracle_detectable'])} | {_interval(e['detected'])} | "
+                         f"{_interval(e['named_right'])} | {_interval(e['named_right_among_detectable'])} | "
+                         f"{_interval(e['named_and_improves_among_detectable'])} | "
+                         f"{_interval(e['detected_among_not_detectable'])} | "
+                         f"{'-' if share is None else format(share, '.2f')} |")
+        lines.append("")
     lines += ["Detection power (verdict not `nothing_missing`) by size; the oracle column: cases whose truth, "
               "handed over, lowers the held-out error beyond the nulls' 95 % (detectable); the effect on the "
               "noise-free GRF of the first landing (|change of the peak|, RMS of the change over 0-200 ms, mean "
               "over the seeds).", "",
-              "| extension | size | detected | named right | oracle: detectable | peak change [BW] | RMS change [BW] |",
-              "|---|---|---|---|---|---|---|"]
+              "| extension | size | detected | named right | oracle: detectable | oracle gain (mean) | method gain (mean) "
+              "| peak change [BW] | RMS change [BW] |",
+              "|---|---|---|---|---|---|---|---|---|"]
     for name, cells in r["detection_power"].items():
         for cell in cells:
             lines.append(f"| {name} | {_size(cell['size'], cell['unit'])} | {cell['k']} of {cell['n']} | "
                          f"{cell['identified']} of {cell['n']} | {cell['oracle_detectable']} of {cell['oracle_run']} | "
+                         f"{_pct(cell['oracle_gain_mean'])} | {_pct(cell['method_gain_mean'])} | "
                          f"{'-' if cell['peak_change_bw'] is None else format(cell['peak_change_bw'], '.3g')} | "
                          f"{'-' if cell['rms_change_bw'] is None else format(cell['rms_change_bw'], '.3g')} |")
     lines += ["", "Minimum detectable size (the monotone power curve interpolated in log size; never extrapolated "

@@ -1,0 +1,108 @@
+"""The diagnosis benchmark's scoring on hand-made case rows (no fit runs): the fixed results.json keys
+other tools read, "detectable" (the oracle) kept apart from "named" (the method), a measure that a
+right name alone does not pass, false positives with their exact upper bound, pair names read in any
+order, and thresholds refused when they come from a scored seed range."""
+from __future__ import annotations
+
+import pytest
+
+from benchmarks.diagnosis import stats
+from benchmarks.diagnosis.score import (RECOVERY, check_calibration_seeds, named_and_improves, predicted_label,
+                                        summary, truth_label)
+from benchmarks.diagnosis.suite import load
+
+# the names other tools read (docs/diagnosis.md, "results.json")
+FIXED_KEYS = {"identification_accuracy_detectable", "detection_power", "minimum_detectable_size",
+              "null_false_positive_rate", "null_false_positive_upper95", "n_scored_nulls", "by_null_kind",
+              "out_of_library_unexplained_rate", "misnamed_rate", "top1_accuracy"}
+
+
+def _sweep(name, size, *, detectable, oracle_gain, predicted, method_gain, extension="heel_pad_bottoming"):
+    verdict = "nothing_missing" if predicted == "nothing_missing" else (
+        "unexplained" if predicted == "unexplained" else "extension_found")
+    return {"name": name, "kind": "sweep", "truth": extension, "predicted": predicted, "pooled_predicted": predicted,
+            "verdict": verdict, "detected": verdict != "nothing_missing", "correct": predicted == extension,
+            "sweep": {"extension": extension, "size": size, "unit": "N/m^2", "size_index": 0,
+                      "parameter": "stiffness_n_per_m2"},
+            "effect": {"peak_change_bw": 0.1 * size / 1e9, "rms_change_bw": 0.01 * size / 1e9},
+            "detectable": detectable, "oracle": {"gain": oracle_gain}, "method_gain": method_gain}
+
+
+def _null(name, predicted="nothing_missing"):
+    verdict = predicted if predicted in ("nothing_missing", "unexplained") else "extension_found"
+    return {"name": name, "kind": "null", "truth": "null", "predicted": predicted, "pooled_predicted": predicted,
+            "verdict": verdict, "detected": verdict != "nothing_missing", "correct": predicted == "null",
+            "sweep": None, "method_gain": 0.0}
+
+
+def _rows():
+    return [
+        # invisible: the truth handed over does not beat the nulls; the method says nothing
+        _sweep("a", 1e8, detectable=False, oracle_gain=0.02, predicted="nothing_missing", method_gain=0.0),
+        # detectable and named, the method's refit taking up most of the oracle's gain
+        _sweep("b", 1e9, detectable=True, oracle_gain=0.60, predicted="heel_pad_bottoming", method_gain=0.55),
+        # detectable and named, but the refit delivers a third of what the truth explains
+        _sweep("c", 1e10, detectable=True, oracle_gain=0.90, predicted="heel_pad_bottoming", method_gain=0.30),
+        # detectable and misnamed
+        _sweep("d", 1e10, detectable=True, oracle_gain=0.80, predicted="plate_dynamics", method_gain=0.40),
+    ] + [_null(f"n{k}") for k in range(9)] + [_null("n9", "torque_onset")]
+
+
+def test_the_fixed_keys_are_all_there():
+    assert FIXED_KEYS <= set(summary(_rows()))
+    assert FIXED_KEYS <= set(summary([]))          # a range not run keeps the keys (values None)
+
+
+def test_detectable_and_named_are_counted_apart():
+    out = summary(_rows())
+    e = out["by_extension"]["heel_pad_bottoming"]
+    assert (e["oracle_detectable"]["k"], e["oracle_detectable"]["n"]) == (3, 4)
+    assert (e["detected"]["k"], e["named_right"]["k"]) == (3, 2)
+    assert (e["named_right_among_detectable"]["k"], e["named_right_among_detectable"]["n"]) == (2, 3)
+    assert e["detected_among_not_detectable"]["n"] == 1 and e["detected_among_not_detectable"]["k"] == 0
+    assert out["identification_accuracy_detectable"] == pytest.approx(2 / 3)
+    # every count carries its exact interval
+    lo, hi = stats.clopper_pearson(2, 3)
+    assert e["named_right_among_detectable"]["interval95"] == pytest.approx([lo, hi])
+
+
+def test_a_right_name_alone_does_not_pass_named_and_improves():
+    rows = {r["name"]: r for r in _rows()}
+    assert rows["c"]["correct"] and rows["c"]["method_gain"] < RECOVERY * rows["c"]["oracle"]["gain"]
+    assert named_and_improves(rows["b"]) and not named_and_improves(rows["c"]) and not named_and_improves(rows["d"])
+    out = summary(_rows())
+    assert out["named_and_improves_detectable"] == pytest.approx(1 / 3)
+    assert out["named_and_improves_detectable"] < out["identification_accuracy_detectable"]
+
+
+def test_false_positives_on_nulls_with_their_one_sided_upper_bound():
+    out = summary(_rows())
+    assert out["n_scored_nulls"] == 10 and out["null_false_positive_rate"] == pytest.approx(0.1)
+    assert out["null_false_positive_upper95"] == pytest.approx(stats.upper_bound(1, 10))
+    assert out["by_null_kind"]["model"]["n_scored_nulls"] == 10
+    assert out["by_null_kind"]["generator"]["n_scored_nulls"] == 0
+    # one misnamed case among the four with an effect
+    assert out["misnamed_rate"] == pytest.approx(1 / 4)
+
+
+def test_the_minimum_detectable_size_is_in_the_extensions_unit():
+    m = summary(_rows())["minimum_detectable_size"]["heel_pad_bottoming"]
+    assert m["unit"] == "N/m^2"
+    # detected 0 of 1 at 1e8, 1 of 1 at 1e9 and 2 of 2 at 1e10: 50 % halfway between 1e8 and 1e9 in log size
+    assert m["power_50"] == pytest.approx(10 ** 8.5, rel=1e-9) and m["power_50_bound"] == "interpolated"
+
+
+def test_two_effects_are_one_name_in_any_order():
+    answer = {"extension": {"viscera": {}, "heel_pad_bottoming": {}}}
+    found = {"verdict": "extension_found", "extension": ["heel_pad_bottoming", "viscera"]}
+    assert truth_label(answer) == predicted_label(found) == "heel_pad_bottoming + viscera"
+
+
+def test_thresholds_from_a_scored_range_are_refused():
+    ranges = load()["ranges"]
+    check_calibration_seeds("1000-1058", ranges, where="calibration.yaml: provenance")
+    with pytest.raises(SystemExit, match=r"calibration.yaml: provenance: seeds: expected calibration seeds only"):
+        check_calibration_seeds(f"1000-{ranges['development']['seeds_from']}", ranges,
+                                where="calibration.yaml: provenance")
+    with pytest.raises(SystemExit, match="got 70000-70010"):
+        check_calibration_seeds([70000, 70010], ranges, where="records")
