@@ -90,6 +90,11 @@ def test_the_minimum_detectable_size_is_in_the_extensions_unit():
     assert m["unit"] == "N/m^2"
     # detected 0 of 1 at 1e8, 1 of 1 at 1e9 and 2 of 2 at 1e10: 50 % halfway between 1e8 and 1e9 in log size
     assert m["power_50"] == pytest.approx(10 ** 8.5, rel=1e-9) and m["power_50_bound"] == "interpolated"
+    # the oracle's: detectable 0 of 1, 1 of 1, 2 of 2 as well, from its own counts
+    rows = _rows()
+    rows[1]["detectable"] = False                  # 0 of 1 at 1e9 now: 50 % halfway between 1e9 and 1e10
+    o = summary(rows)["oracle_minimum_detectable_size"]["heel_pad_bottoming"]
+    assert o["power_50"] == pytest.approx(10 ** 9.5, rel=1e-9) and o["unit"] == "N/m^2"
 
 
 def test_two_effects_are_one_name_in_any_order():
@@ -106,3 +111,19 @@ def test_thresholds_from_a_scored_range_are_refused():
                                 where="calibration.yaml: provenance")
     with pytest.raises(SystemExit, match="got 70000-70010"):
         check_calibration_seeds([70000, 70010], ranges, where="records")
+
+
+def test_results_md_says_which_subset_ran_and_with_what_command():
+    from benchmarks.diagnosis.score import markdown
+
+    result = {**summary(_rows()), "seeds": [20000, 27009], "final": summary([]), "design_commit": "abc1234",
+              "oracle_null_thresholds": {}, "oracle_null_seeds": None, "seconds_per_job": {}, "code": "0" * 16,
+              "thresholds": {"reduction_thresholds": {"heel_pad_bottoming": 0.24}, "reduction_threshold": 0.58,
+                             "structure_threshold_percent": 1.18},
+              "run": {"subset": "quick", "ranges": ["development"], "status": 0, "cores": 1,
+                      "command": "python -m benchmarks.diagnosis --quick --cores 1", "workflow_seconds": 600.0},
+              "cases": []}
+    text = markdown(result)
+    assert "**The `quick` subset** of suite.yaml" in text and "not the full suite" in text
+    assert "`python -m benchmarks.diagnosis --quick --cores 1` (1 core)" in text
+    assert "### Final seeds\n\nNot run." in text

@@ -74,6 +74,13 @@ def main(argv=None) -> int:
         print(f"the workflow ended with status {status} (log: {Path(args.out) / 'snakemake.log'}); scoring what ran",
               flush=True)
     from benchmarks.diagnosis import score
+    from pipeline.adapters import files
+    # what ran, for the scorer's header (results.md says which subset and which command)
+    files.write_json(Path(args.out) / "run.json", {
+        "subset": subset, "ranges": ranges.split(","), "status": status,
+        "command": "python -m benchmarks.diagnosis " + " ".join(argv if argv is not None else sys.argv[1:]),
+        "cores": None if args.profile else int(args.cores), "profile": args.profile,
+        "workflow_seconds": time.perf_counter() - started})
     score.main([args.out, "--results", str(results)])
     print(f"{_clock(time.perf_counter() - started)} in all")
     return status

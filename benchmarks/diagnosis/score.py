@@ -13,6 +13,9 @@ The measures (docs/diagnosis.md, "Benchmark"), per seed range (development; fina
   95 % of the calibration nulls (stats.detection_threshold, per extension);
 * identification_accuracy_detectable: among detectable single-extension cases, the share named right,
   each extension weighted equally;
+* named_and_improves_detectable: the same, but a case counts only when the method's named refit also
+  delivers at least RECOVERY (half) of the oracle's held-out gain; by_extension: every count per
+  extension (detectable, detected, named, among detectable and not) with its interval;
 * misnamed_rate: among every case with an effect (in the library or out of it), the share given a
   library name that is not the truth;
 * null_false_positive_rate: the share of scored nulls not read ``nothing_missing``, with its
@@ -136,6 +139,25 @@ def named_and_improves(row: dict, *, recovery: float = RECOVERY) -> bool:
     return bool(row["correct"] and oracle is not None and oracle > 0 and row["method_gain"] >= recovery * oracle)
 
 
+def size_at_powers(cells: list, unit: str, *, counts) -> dict:
+    """{unit, power_50, power_90, ...}: the sizes at which the power curve over ``cells`` (one a size;
+    ``counts(cell)`` -> (k, n)) reaches 50 % and 90 %, with the effect on the GRF there (stats.size_at_power)."""
+    sizes = [c["size"] for c in cells]
+    k, n = zip(*(counts(c) for c in cells))
+    entry = {"unit": unit, "sizes_tested": sizes, "cases": int(sum(n))}
+    for p in (50, 90):
+        found = stats.size_at_power(sizes, k, n, p / 100)
+        entry[f"power_{p}"] = found["size"] if found["bound"] == "interpolated" else None
+        entry[f"power_{p}_bound"] = found["bound"]
+        if found["bound"] == "at_most_smallest":
+            entry[f"power_{p}_at_most"] = found["size"]
+        for key in ("peak_change_bw", "rms_change_bw"):
+            ys = [c[key] for c in cells]
+            entry[f"power_{p}_{key}"] = (stats.interpolate_log(found["size"], sizes, ys)
+                                         if found["size"] is not None and None not in ys else None)
+    return entry
+
+
 def _mean(values) -> float | None:
     return float(np.mean(values)) if values else None
 
@@ -154,7 +176,7 @@ def summary(rows: list) -> dict:
     nulls = {"model": [r for r in rows if r["kind"] == "null"],
              "generator": [r for r in rows if r["kind"] == "generator_null"]}
     every_null = nulls["model"] + nulls["generator"]
-    power, mds = {}, {}
+    power, mds, oracle_mds = {}, {}, {}
     for name in EXTENSIONS:
         mine = [r for r in sweep if r["sweep"]["extension"] == name]
         if not mine:
@@ -175,19 +197,10 @@ def summary(rows: list) -> dict:
                           "peak_change_bw": float(np.mean([abs(e["peak_change_bw"]) for e in effects])) if effects else None,
                           "rms_change_bw": float(np.mean([e["rms_change_bw"] for e in effects])) if effects else None})
         power[name] = cells
-        sizes = [c["size"] for c in cells]
-        entry = {"unit": unit, "sizes_tested": sizes, "cases": len(mine)}
-        for p in (50, 90):
-            found = stats.size_at_power(sizes, [c["k"] for c in cells], [c["n"] for c in cells], p / 100)
-            entry[f"power_{p}"] = found["size"] if found["bound"] == "interpolated" else None
-            entry[f"power_{p}_bound"] = found["bound"]
-            if found["bound"] == "at_most_smallest":
-                entry[f"power_{p}_at_most"] = found["size"]
-            for key in ("peak_change_bw", "rms_change_bw"):
-                ys = [c[key] for c in cells]
-                entry[f"power_{p}_{key}"] = (stats.interpolate_log(found["size"], sizes, ys)
-                                             if found["size"] is not None and None not in ys else None)
-        mds[name] = entry
+        mds[name] = size_at_powers(cells, unit, counts=lambda c: (c["k"], c["n"]))
+        judged = [c for c in cells if c["oracle"]["n"]]
+        if judged:
+            oracle_mds[name] = size_at_powers(judged, unit, counts=lambda c: (c["oracle"]["k"], c["oracle"]["n"]))
     detectable = [r for r in sweep if r.get("detectable")]
     of = lambda rows, n: [r for r in rows if r["sweep"]["extension"] == n]          # noqa: E731
     identification = stats.balanced_accuracy({n: (sum(r["correct"] for r in of(detectable, n)),
@@ -230,6 +243,7 @@ def summary(rows: list) -> dict:
         "by_extension": by_extension,
         "detection_power": power,
         "minimum_detectable_size": mds,
+        "oracle_minimum_detectable_size": oracle_mds,
         "null_false_positive_rate": fp["rate"],
         "null_false_positive_upper95": fp["upper95"],
         "n_scored_nulls": fp["n"],
@@ -294,6 +308,8 @@ def score(folder) -> dict:
     out["seconds_per_job"] = {"mean": float(np.mean(jobs)), "max": float(np.max(jobs)), "jobs": len(jobs)} if jobs else {}
     out["machine"] = f"{platform.machine()}, {platform.python_version()}"
     out["code"] = next((r.get("code") for arms in records.values() for r in arms.values()), None)
+    run = Path(folder) / "run.json"
+    out["run"] = json.loads(run.read_text()) if run.exists() else None
     out["cases"] = rows
     return out
 
@@ -346,7 +362,7 @@ def range_markdown(r: dict, title: str) -> list:
               f"| identification accuracy among detectable cases, extensions weighted equally | "
               f"{_pct(r['identification_accuracy_detectable'])} (over "
               f"{len(i['identification_by_extension'])} extensions with a detectable case) |",
-              f"| named right and at least {RECOVERY:.0%} of the oracle's held-out gain delivered, among detectable "
+              f"| named right and at least {100 * RECOVERY:.0f} % of the oracle's held-out gain delivered, among detectable "
               f"cases, extensions weighted equally | {_pct(r['named_and_improves_detectable'])} |",
               f"| misnamed: a wrong library name, truth in the library or out of it | {_interval(i['misnamed'])} |",
               f"| null false-positive rate (one-sided 95 % upper bound) | {_interval(fp)}; upper bound "
@@ -367,7 +383,7 @@ def range_markdown(r: dict, title: str) -> list:
                   "(the truth handed over) lowers the held-out error beyond the same search on 95 % of the "
                   "calibration nulls; *detected*: the method's verdict is not `nothing_missing`; *named*: the "
                   "verdict names the truth; *named and improves*: named, and the method's held-out gain at least "
-                  f"{RECOVERY:.0%} of the oracle's.", "",
+                  f"{100 * RECOVERY:.0f} % of the oracle's.", "",
                   "| extension | cases | detectable (oracle) | detected | named right | named among detectable | "
                   "named and improves among detectable | detected among not detectable | median method/oracle gain "
                   "among detectable |", "|---|---|---|---|---|---|---|---|---|"]
@@ -394,9 +410,14 @@ def range_markdown(r: dict, title: str) -> list:
                          f"{'-' if cell['peak_change_bw'] is None else format(cell['peak_change_bw'], '.3g')} | "
                          f"{'-' if cell['rms_change_bw'] is None else format(cell['rms_change_bw'], '.3g')} |")
     lines += ["", "Minimum detectable size (the monotone power curve interpolated in log size; never extrapolated "
-              "beyond the sizes tested):", "", "| extension | 50 % power | 90 % power | cases |", "|---|---|---|---|"]
+              "beyond the sizes tested), by the method (its verdict not `nothing_missing`) and by the oracle (the "
+              "truth handed over beats the nulls: what these channels and this nuisance let anyone see):", "",
+              "| extension | method: 50 % power | method: 90 % power | oracle: 50 % | oracle: 90 % | cases |",
+              "|---|---|---|---|---|---|"]
     for name, entry in r["minimum_detectable_size"].items():
-        lines.append(f"| {name} | {_mds_cell(entry, 50)} | {_mds_cell(entry, 90)} | {entry['cases']} |")
+        o = r.get("oracle_minimum_detectable_size", {}).get(name)
+        lines.append(f"| {name} | {_mds_cell(entry, 50)} | {_mds_cell(entry, 90)} | "
+                     f"{_mds_cell(o, 50) if o else '-'} | {_mds_cell(o, 90) if o else '-'} | {entry['cases']} |")
     if r["out_of_library"]:
         lines += ["", "Out of the library (oracle gain: the rider itself fitted from the a-priori model):", "",
                   "| case | verdict | oracle gain | peak change [BW] | RMS change [BW] |", "|---|---|---|---|---|"]
@@ -424,6 +445,14 @@ def markdown(result: dict, *, preamble: str = "") -> str:
              + (f"(seeds {r['oracle_null_seeds'][0]}-{r['oracle_null_seeds'][1]})" if r["oracle_null_seeds"] else "(none run)")
              + f". Design commit (the method measured): `{r['design_commit']}`. Code fingerprint of the records: "
              f"`{r['code']}`.", ""]
+    run = r.get("run")
+    if run:
+        what = (f"**The `{run['subset']}` subset** of suite.yaml (`subsets.{run['subset']}`), not the full suite"
+                if run.get("subset") else "**The full suite**")
+        lines += [f"{what}; seed ranges: {', '.join(run['ranges'])}. Command: `{run['command']}`"
+                  + (f" ({run['cores']} core{'s' if run['cores'] != 1 else ''})" if run.get("cores") else "")
+                  + f"; the workflow took {run['workflow_seconds'] / 60:.1f} min"
+                  + (f", ended with status {run['status']} (a partial run)" if run.get("status") else "") + ".", ""]
     if preamble:
         lines += [preamble.strip(), ""]
     lines += ["## Measures", ""]

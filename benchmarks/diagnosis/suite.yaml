@@ -9,6 +9,11 @@
 # * development: the range a design is tried on, as often as wanted.
 # * final: run once a design is frozen (the commit in design_commit); its numbers are reported beside the
 #   development ones, never used to choose anything.
+# The rule: every threshold (the method's reduction and structure thresholds, the oracle's detection
+# threshold) is calibrated on the calibration seeds only; a design (a rule, a budget, which thresholds
+# to have) may be chosen by looking at the development seeds, never at the final ones. score.py
+# refuses thresholds whose provenance names seeds outside the calibration range
+# (score.check_calibration_seeds), and takes the oracle's null distribution from cal- records only.
 # Case names are <range>-<kind>-...: none collides with a subject name (S01, opencap-s5).
 ranges:
   calibration: {seeds_from: 1000}
