@@ -7,8 +7,8 @@ from __future__ import annotations
 import pytest
 
 from benchmarks.diagnosis import stats
-from benchmarks.diagnosis.score import (RECOVERY, check_calibration_seeds, named_and_improves, predicted_label,
-                                        summary, truth_label)
+from benchmarks.diagnosis.score import (RECOVERY, check_calibration_seeds, expected, named_and_improves,
+                                        predicted_label, summary, truth_label)
 from benchmarks.diagnosis.suite import load
 
 # the names other tools read (docs/diagnosis.md, "results.json")
@@ -101,6 +101,9 @@ def test_two_effects_are_one_name_in_any_order():
     answer = {"extension": {"viscera": {}, "heel_pad_bottoming": {}}}
     found = {"verdict": "extension_found", "extension": ["heel_pad_bottoming", "viscera"]}
     assert truth_label(answer) == predicted_label(found) == "heel_pad_bottoming + viscera"
+    # the right verdict: the name; on a null nothing_missing; out of the library unexplained
+    assert expected("viscera") == "viscera" and expected("null") == "nothing_missing"
+    assert expected(truth_label({"out_of_library": "hamstring_mass"})) == "unexplained"
 
 
 def test_thresholds_from_a_scored_range_are_refused():

@@ -67,6 +67,12 @@ def truth_label(answer: dict) -> str:
     return "null"
 
 
+def expected(truth: str) -> str:
+    """The right verdict label for a truth label: the name; ``nothing_missing`` on a null;
+    ``unexplained`` out of the library."""
+    return "nothing_missing" if truth == "null" else ("unexplained" if truth.startswith("out-of-library") else truth)
+
+
 def predicted_label(diagnosis: dict) -> str:
     if diagnosis["verdict"] == "extension_found":
         e = diagnosis["extension"]
@@ -103,7 +109,7 @@ def case_rows(records: dict, *, thresholds: dict, detect: dict) -> list:
         names = list(answer.get("extension") or {})
         row = {"name": name, "range": spec["range"], "kind": spec["kind"], "truth": truth, "predicted": predicted,
                "pooled_predicted": predicted_label(pooled), "verdict": diagnosis["verdict"],
-               "detected": diagnosis["verdict"] != "nothing_missing", "correct": predicted == truth,
+               "detected": diagnosis["verdict"] != "nothing_missing", "correct": predicted == expected(truth),
                "sweep": spec.get("sweep"), "noise_n": answer["noise_n"], "effect": answer.get("effect"),
                "probe_rank_of_truth": [ranked.index(n) + 1 if n in ranked else None for n in names],
                "before_rms_percent": diagnosis["before"]["rms_error_percent_span"],
@@ -304,8 +310,7 @@ def score(folder) -> dict:
     out["oracle_null_seeds"] = [cal[0], cal[-1]] if cal else None
     out["thresholds"] = thresholds
     out["threshold_seeds"] = threshold_seeds
-    jobs = [r["seconds"][k] for r in rows for k in ("base", "method") if r["seconds"].get(k) is not None]
-    jobs += [a["seconds"] for arms in records.values() for k, a in arms.items() if k.startswith("oracle")]
+    jobs = [a["seconds"] for arms in records.values() for a in arms.values()]
     out["seconds_per_job"] = {"mean": float(np.mean(jobs)), "max": float(np.max(jobs)), "jobs": len(jobs)} if jobs else {}
     out["machine"] = f"{platform.machine()}, {platform.python_version()}"
     out["code"] = next((r.get("code") for arms in records.values() for r in arms.values()), None)
