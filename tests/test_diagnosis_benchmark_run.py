@@ -78,3 +78,11 @@ def test_the_full_suite_has_the_oracle_null_distribution_of_every_library_extens
 def test_progress_line_estimates_the_time_left_from_the_pace_so_far():
     assert progress_line(0, 10, 5.0) == "[0/10] jobs done, 0:00:05 elapsed, unknown left"
     assert progress_line(3, 12, 90.0) == "[3/12] jobs done, 0:01:30 elapsed, about 0:04:30 left"
+
+
+def test_the_calibration_subset_is_the_calibration_nulls_method_arm_alone():
+    listed = jobs(subset="calibration", recalibrate=True)
+    assert {arm for _, arm in listed} == {"method"}
+    assert all(case.startswith("cal-null-") for case, _ in listed)
+    assert len(listed) == load()["calibration"]["nulls"]
+    assert jobs(subset="calibration") == []         # without --recalibrate there is nothing to run

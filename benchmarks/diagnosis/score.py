@@ -303,7 +303,8 @@ def score(folder) -> dict:
     for part, which in ((out, "development"), (out["final"], "final")):
         mine = [seeds[r["name"]] for r in rows if r["range"] == which]
         part["seeds"] = [min(mine), max(mine)] if mine else None
-    cal = sorted(seeds[n] for n in records if n.startswith("cal-"))
+    cal = sorted(seeds[n] for n, arms in records.items()
+                 if n.startswith("cal-") and any(a.startswith("oracle-") for a in arms))
     if cal:
         check_calibration_seeds([cal[0], cal[-1]], suite["ranges"], where=f"{folder}: the oracle's null records")
     out["oracle_null_thresholds"] = detect

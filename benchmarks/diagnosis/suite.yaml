@@ -100,3 +100,11 @@ subsets:
     oracle_nulls: 4
     out_of_library: [forefoot_fat_pad_large, hamstring_mass_large]
     pairs: 0
+  calibration:                  # the calibration nulls alone, for python -m benchmarks.diagnosis --subset calibration
+    extensions: {}              # --recalibrate (then python -m benchmarks.diagnosis.calibrate DIR --write)
+    seeds_per_size: 1
+    model_nulls: 0
+    calibration_nulls: 59
+    oracle_nulls: 0
+    out_of_library: []
+    pairs: 0
