@@ -86,3 +86,20 @@ def test_the_calibration_subset_is_the_calibration_nulls_method_arm_alone():
     assert all(case.startswith("cal-null-") for case, _ in listed)
     assert len(listed) == load()["calibration"]["nulls"]
     assert jobs(subset="calibration") == []         # without --recalibrate there is nothing to run
+
+
+def test_the_workflow_plans_one_job_per_case_and_arm(tmp_path):
+    # a dry run (nothing runs): the quick subset's 10 bases and 13 arms, as suite.jobs lists them
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    result = subprocess.run([sys.executable, "-m", "snakemake", "-s", str(root / "benchmarks/diagnosis/Snakefile"),
+                             "--cores", "1", "-n", "--quiet", "rules", "--config", f"out={tmp_path}", "subset=quick",
+                             "ranges=development"], cwd=root, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr[-2000:]
+    counts = {line.split()[0]: int(line.split()[1]) for line in result.stdout.splitlines()
+              if len(line.split()) == 2 and line.split()[1].isdigit()}
+    listed = jobs(subset="quick", ranges=("development",))
+    assert counts["arm"] == len(listed) and counts["base"] == len({case for case, _ in listed})
