@@ -329,3 +329,62 @@ def landing_summary(vertical_force_n, /, *, time_s, contact: ContactEvents,
         "max_loading_rate_bw_per_s": (float(slopes.max() / weight_n) if len(slopes)
                                       else float("nan")),
         "body_mass_kg": float(body_mass_kg)}
+
+
+# Shortest rise from touchdown to the impact peak of a heel-first drop landing
+# [s]: an estimate. The seed's landings (Pain & Challis, plates at 1200 Hz) are
+# matched within 5 % over the first 15 ms; heel-first impact peaks arrive 5-10 ms
+# after touchdown, and the shortest sets what a rate must resolve.
+IMPACT_RISE_TIME_S = 0.005
+# Largest worst-case shortfall of the sampled impact peak (fraction of the peak)
+# accepted without a warning: our choice, the seed's own 5 % agreement over the
+# impact window.
+PEAK_SHORTFALL_LIMIT = 0.05
+# The results the impact's timing and height decide, named as in events.json and
+# landings.csv: these are marked when the rate cannot resolve the impact.
+RATE_LIMITED_RESULTS = ("peak_vertical_n", "peak_vertical_bw", "time_to_peak_ms", "loading_rate_bw_per_s",
+                        "impact-window fit of the GRF")
+
+
+def rate_resolution(rate_hz: float, /, *, rise_time_s: float = IMPACT_RISE_TIME_S,
+                    peak_shortfall_limit: float = PEAK_SHORTFALL_LIMIT) -> dict:
+    """What a force sampling rate [Hz] can resolve of an impact that rises to its
+    peak in ``rise_time_s`` [s].
+
+    The impact peak is taken as a half sine of duration 2 * rise (peak at the
+    rise time). The sample nearest the peak can lie half a sample interval dt
+    from it, so the sampled peak is low by up to 1 - cos(pi dt / (4 rise)) (all
+    of it once dt >= 2 rise: the samples can straddle the peak); its time is off
+    by up to dt / 2, the time to peak (touchdown and peak each dt / 2) by up to
+    dt, so the loading rate peak / time-to-peak by up to dt / rise (relative).
+
+    Returns a dict: ``rate_hz``, ``sample_interval_s``, ``impact_rise_time_s``,
+    ``samples_per_rise``, ``peak_shortfall_max`` (fraction), ``peak_time_error_max_s``,
+    ``loading_rate_error_max`` (fraction), ``resolves_impact`` (the shortfall
+    within ``peak_shortfall_limit``), ``unreliable`` (the results of
+    :data:`RATE_LIMITED_RESULTS` when it does not, else empty) and ``message``
+    (one sentence for a warning, empty when the impact is resolved). A rate that
+    is not a positive finite number is an InputError: no real file has one.
+    """
+    if not (np.isfinite(rate_hz) and rate_hz > 0):
+        raise InputError(None, "force rate", "a positive, finite sampling rate [Hz]", rate_hz)
+    if not (np.isfinite(rise_time_s) and rise_time_s > 0):
+        raise InputError(None, "impact rise time", "a positive, finite time [s]", rise_time_s)
+    dt = 1.0 / rate_hz
+    angle = np.pi * dt / (4.0 * rise_time_s)
+    shortfall = float(1.0 - np.cos(angle)) if angle < np.pi / 2 else 1.0
+    resolves = shortfall <= peak_shortfall_limit
+    result = {"rate_hz": float(rate_hz), "sample_interval_s": dt, "impact_rise_time_s": float(rise_time_s),
+              "samples_per_rise": float(rise_time_s / dt), "peak_shortfall_max": shortfall,
+              "peak_time_error_max_s": dt / 2.0, "loading_rate_error_max": float(dt / rise_time_s),
+              "resolves_impact": bool(resolves), "unreliable": [] if resolves else list(RATE_LIMITED_RESULTS),
+              "message": ""}
+    if not resolves:
+        result["message"] = (
+            f"{rate_hz:.6g} Hz samples every {1e3 * dt:.3g} ms against an impact rising to its peak in "
+            f"{1e3 * rise_time_s:.3g} ms: the impact peak "
+            f"{'can fall between samples and be missed' if shortfall >= 1 else f'can read up to {100 * shortfall:.0f} % low'}, its time is "
+            f"uncertain by +-{1e3 * dt / 2:.3g} ms and the loading rate by up to {100 * dt / rise_time_s:.0f} %, "
+            f"so the impact peak, time to peak, loading rate and the impact-window GRF fit are unreliable; "
+            f"later, slower parts of the landing (the second peak, the impulse, body weight) are not affected")
+    return result

@@ -75,8 +75,15 @@ def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_fli
         "fx_n": total.force_n[:, 0], "fy_n": total.force_n[:, 1], "fz_n": total.force_n[:, 2],
         "cop_x_m": cop[:, 0], "cop_y_m": cop[:, 1], "cop_z_m": cop[:, 2],
         "free_moment_nm": total.free_moment_nm, "vertical_n": vertical})
+    rate_hz = float(1.0 / np.median(np.diff(time_s)))
+    try:
+        rate_check = plate_forces.rate_resolution(rate_hz)
+    except InputError as error:
+        raise error.with_file(source) from None
+    if find_touchdown and not rate_check["resolves_impact"]:
+        warn(source, "force rate", rate_check["message"])
     summary = {
-        "source": source, "vertical_axis": axis, "rate_hz": float(1.0 / np.median(np.diff(time_s))),
+        "source": source, "vertical_axis": axis, "rate_hz": rate_hz, "rate_check": rate_check,
         "plates": [p["name"] for p in info["plates"]],
         "baseline": baseline,
         "contact_threshold_n": contact_threshold_n, "cop_threshold_n": cop_threshold_n, **contact,

@@ -10,6 +10,7 @@ from pipeline import kinematics, plausibility
 from pipeline.adapters import files, tables
 from pipeline.adapters.subject import load_subject
 from pipeline.errors import InputError
+from pipeline.readers.mot import PlateColumns
 from pipeline.recording import ForcePlates, Markers, Provenance
 from pipeline.settings import COP_THRESHOLD_N
 
@@ -123,6 +124,18 @@ def ingest_markers(*, subject, trial, out, meta):
     files.write_json(meta, info)
 
 
+def _no_plate(recording) -> str:
+    """What a file without plates holds instead, and how to declare its plates."""
+    from pipeline.readers.mot import guess_plates
+
+    loose = guess_plates(list(recording.analog or {}))[1] if recording.provenance.format == "mot" else ()
+    if not loose:
+        return "none"
+    return (f"none: {len(loose)} columns look like forces but match no plate naming ({', '.join(loose)}); "
+            "declare which columns are one plate's force, point and torque with an OpenSim ExternalLoads "
+            ".xml named under forces:, or a plates: mapping of the trial in subject.yaml")
+
+
 def _combine_plates(recordings, paths):
     """Plates of several files (Qualisys writes one file per plate) on one clock,
     and the file each plate came from (by plate name)."""
@@ -131,7 +144,7 @@ def _combine_plates(recordings, paths):
     for recording, path in zip(recordings, paths):
         forces = recording.forces
         if forces is None or not forces.plates:
-            raise InputError(path, "force plates", "at least one force plate in this file", "none")
+            raise InputError(path, "force plates", "at least one force plate in this file", _no_plate(recording))
         if len(forces.time_s) != len(first.time_s) or not np.allclose(forces.time_s, first.time_s):
             raise InputError(path, "force time", f"the same samples as {paths[0].name}")
         plates.extend(forces.plates)
@@ -161,9 +174,13 @@ def ingest_forces(*, subject, trial, out, meta, cop_threshold_n=COP_THRESHOLD_N)
     if "forces" not in entry:
         raise InputError(subject, f"trials.{trial}.forces", "a force file")
     paths = [folder / name for name in _file_list(entry["forces"])]
-    recordings = [read_forces(path, cop_min_force_n=cop_threshold_n) for path in paths]
-    plates, sources = _combine_plates(recordings, paths)
     wanted = entry.get("plates")
+    declared = None
+    if isinstance(wanted, dict):             # a column mapping: these plates, no naming guessed
+        declared = [PlateColumns.from_identifiers(name, **columns) for name, columns in wanted.items()]
+        wanted = None
+    recordings = [read_forces(path, cop_min_force_n=cop_threshold_n, plate_columns=declared) for path in paths]
+    plates, sources = _combine_plates(recordings, paths)
     if wanted:
         missing = sorted(set(wanted) - {p.name for p in plates.plates})
         if missing:
@@ -177,5 +194,8 @@ def ingest_forces(*, subject, trial, out, meta, cop_threshold_n=COP_THRESHOLD_N)
     _check_plates(plates, sources)
     info = tables.plates_meta(plates, recordings[0].provenance)
     info["files"] = [{"path": str(r.provenance.path), "sha256": r.provenance.sha256} for r in recordings]
+    # an ExternalLoads file declares the plates of the .mot it names: both are inputs
+    info["files"] += [{"path": str(path), "sha256": files.sha256_of(path)} for path in paths
+                      if path.suffix.lower() == ".xml"]
     files.write_csv(out, tables.plates_to_table(plates))
     files.write_json(meta, info)

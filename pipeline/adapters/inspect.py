@@ -6,6 +6,7 @@ import warnings
 import numpy as np
 
 from pipeline.errors import InputError
+from pipeline.readers.mot import guess_plates
 from pipeline.settings import CONTACT_THRESHOLD_N
 from pipeline.signal import nonfinite_where
 
@@ -46,7 +47,7 @@ def _marker_lines(markers, *, all_labels=False) -> list[str]:
 
 
 def _plate_lines(forces, threshold_n, notes=()) -> list[str]:
-    from pipeline.forces import detect_contact
+    from pipeline.forces import detect_contact, rate_resolution
 
     up = forces.vertical_axis
     lines = [f"force plates: {len(forces.plates)} ({', '.join(p.name for p in forces.plates)}) at "
@@ -54,6 +55,11 @@ def _plate_lines(forces, threshold_n, notes=()) -> list[str]:
     signs = [note for note in notes if note.startswith("force sign")]
     if signs:
         lines.append(f"  {signs[0]}")
+    lines += [f"  {note}" for note in notes if note.startswith("plate ")]       # each plate's columns
+    rate = rate_resolution(forces.rate_hz)
+    lines.append(f"  warning: force rate: {rate['message']}" if not rate["resolves_impact"] else
+                 f"  force rate: resolves an impact rising in {1e3 * rate['impact_rise_time_s']:g} ms "
+                 f"(peak at most {100 * rate['peak_shortfall_max']:.1f} % low)")
     bad = [f"{plate.name} f{axis}: {where}" for plate in forces.plates for i, axis in enumerate("xyz")
            if (where := nonfinite_where(plate.force_n[:, i], forces.time_s))]
     vertical = sum(plate.force_n[:, up] for plate in forces.plates)
@@ -87,8 +93,13 @@ def inspect_text(recording, /, *, threshold_n=CONTACT_THRESHOLD_N, all_labels=Fa
         lines += _plate_lines(recording.forces, threshold_n, p.notes)
     if recording.analog:
         names = sorted(recording.analog)
+        loose = guess_plates(list(recording.analog))[1] if p.format == "mot" and not recording.forces else ()
+        if loose:
+            lines.append(f"force plates: none; {len(loose)} columns look like forces but match no plate naming "
+                         f"({', '.join(loose)}): an ExternalLoads .xml or a plates: mapping declares them")
         lines.append(f"other channels: {len(names)} ({', '.join(names[:10])}{' ...' if len(names) > 10 else ''})")
-    lines += [f"note: {note}" for note in p.notes]
+    shown = recording.forces is not None and recording.forces.plates     # plate columns shown above
+    lines += [f"note: {note}" for note in p.notes if not (shown and note.startswith("plate "))]
     return "\n".join(lines)
 
 
@@ -110,7 +121,7 @@ def inspect_command(*, file, threshold_n=CONTACT_THRESHOLD_N, labels=False) -> N
 
     # a person inspecting a file wants to see it even when its header overstates the
     # row count (pyomeca's test files); the pipeline itself reads strictly
-    lenient = {"strict_length": False} if detect_format(file) in ("trc", "mot") else {}
+    lenient = {"strict_length": False} if detect_format(file) in ("trc", "mot", "external-loads") else {}
     # numpy's RuntimeWarnings (all-NaN slices, 0/0 COP of an empty plate) say nothing
     # to a person reading a summary; what matters is printed as text above
     with warnings.catch_warnings(), np.errstate(all="ignore"):

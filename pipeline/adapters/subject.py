@@ -91,6 +91,19 @@ def _with_defaults(document: dict, schema: dict) -> dict:
 FILE_KEYS = ("markers", "forces", "video")
 
 
+def trial_files(folder, entry, key) -> list:
+    """The files of one trial's ``key`` (markers, forces, video) in ``folder``;
+    for forces, an OpenSim ExternalLoads ``.xml`` brings the data file it names
+    (a file the trial reads, so a workflow input)."""
+    from pipeline.readers.external_loads import declared_data_file
+
+    value = entry.get(key, [])
+    named = [Path(folder) / name for name in ([value] if isinstance(value, str) else list(value))]
+    data = [declared_data_file(file) for file in named
+            if key == "forces" and file.suffix.lower() == ".xml" and file.is_file()]
+    return named + data
+
+
 def check_trial_files(path, document) -> None:
     """Every file a trial names exists inside the subject folder, and a symlink
     there does not lead outside it.
@@ -103,9 +116,8 @@ def check_trial_files(path, document) -> None:
     inside = folder.resolve()
     for trial, entry in document.get("trials", {}).items():
         for key in FILE_KEYS:
-            value = entry.get(key, [])
-            for name in [value] if isinstance(value, str) else list(value):
-                file = folder / name
+            for file in trial_files(folder, entry, key):
+                name = file.relative_to(folder).as_posix() if file.is_relative_to(folder) else str(file)
                 field = f"trials.{trial}.{key}"
                 if not file.is_file():
                     others = sorted(p.name for p in folder.iterdir() if p.is_file() and p.name != "subject.yaml")

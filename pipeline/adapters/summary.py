@@ -52,7 +52,10 @@ def landing_summary(*, trials, body_mass, forces, events, landing, table, grf, f
                "peak_vertical_n": summary["peak_vertical_n"], "peak_vertical_bw": summary["peak_vertical_bw"],
                "time_to_peak_ms": 1e3 * summary["time_to_peak_s"],
                "loading_rate_bw_per_s": summary["loading_rate_bw_per_s"], "body_mass_kg": mass_kg,
-               "body_mass_source": mass["source"]}
+               "body_mass_source": mass["source"],
+               # False: the force rate cannot resolve the impact, so its peak, timing and loading rate
+               # above are unreliable (events.json rate_check says by how much)
+               "impact_resolved": bool(event.get("rate_check", {}).get("resolves_impact", True))}
         result = files.read_json(kinematics[trial]) if trial in kinematics else None
         # horizontal force signed along the subject's forward direction when the kinematics found it
         forward = result["sagittal_frame"]["forward_lab"] if result else None

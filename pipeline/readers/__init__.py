@@ -9,6 +9,7 @@ extension / first bytes    reader
 ``.c3d`` (byte 2 = 0x50)   :func:`pipeline.readers.c3d.read_c3d`
 ``.trc``, "PathFileType"   :func:`pipeline.readers.trc.read_trc`
 ``.mot``, ``.sto``         :func:`pipeline.readers.mot.read_mot` (force or kinematics by columns)
+``.xml`` ``<ExternalLoads`` :func:`pipeline.readers.external_loads.read_external_loads` (its .mot, plates as declared)
 ``.csv`` "Devices"/...     :func:`pipeline.readers.vicon_csv.read_vicon_csv`
 ``.tsv`` NO_OF_FRAMES      :func:`pipeline.readers.qualisys.read_trial` (picks up ``_f_<n>.tsv``)
 ``.tsv`` NO_OF_SAMPLES     one QTM force export alone
@@ -25,14 +26,14 @@ import numpy as np
 
 from pipeline.errors import InputError
 from pipeline.recording import ForcePlates, Markers, Provenance, Recording
-from pipeline.readers import anc, c3d, mot, qualisys, trc, vicon_csv
+from pipeline.readers import anc, c3d, external_loads, mot, qualisys, trc, vicon_csv
 from pipeline.readers._common import file_bytes
 
 __all__ = ["read", "read_markers_only", "read_forces", "detect_format", "require_markers", "read_trial"]
 
 read_trial = qualisys.read_trial
 
-FORMATS = ("c3d", "trc", "mot", "vicon-csv", "qualisys-tsv", "qualisys-force-tsv", "anc")
+FORMATS = ("c3d", "trc", "mot", "external-loads", "vicon-csv", "qualisys-tsv", "qualisys-force-tsv", "anc")
 
 
 def _sniff(data: bytes) -> str | None:
@@ -63,6 +64,11 @@ def detect_format(path, /) -> str:
     by_ext = {".c3d": "c3d", ".trc": "trc", ".mot": "mot", ".sto": "mot", ".anc": "anc"}.get(ext)
     if by_ext == "c3d":
         return "c3d"                     # a damaged C3D must reach ezc3d for its error
+    if ext == ".xml":
+        if external_loads.is_external_loads(data):
+            return "external-loads"
+        raise InputError(path, "format", "an OpenSim ExternalLoads .xml (an <ExternalLoads> element)",
+                         "another XML document")
     if by_ext is not None and sniffed in (None, by_ext):
         return by_ext
     if sniffed is not None:
@@ -74,7 +80,8 @@ def detect_format(path, /) -> str:
                          f"{', '.join(vicon_csv.SECTIONS)} (Vicon Nexus CSV), NO_OF_FRAMES or FILE_VERSION "
                          "(Qualisys TSV), PathFileType (TRC), or a header ending in 'endheader' (MOT)",
                          f"first line {first[:60]!r}")
-    raise InputError(path, "format", "one of .c3d, .trc, .mot/.sto, .anc, Vicon .csv, Qualisys .tsv "
+    raise InputError(path, "format", "one of .c3d, .trc, .mot/.sto, .anc, ExternalLoads .xml, Vicon .csv, "
+                     "Qualisys .tsv "
                      "(recognised by extension or content)", f"extension {ext or '(none)'!r}")
 
 
@@ -86,6 +93,7 @@ def _force_only(path, **options) -> Recording:
 
 
 READERS = {"c3d": c3d.read_c3d, "trc": trc.read_trc, "mot": mot.read_mot,
+           "external-loads": external_loads.read_external_loads,
            "vicon-csv": vicon_csv.read_vicon_csv, "qualisys-tsv": qualisys.read_trial,
            "qualisys-force-tsv": _force_only, "anc": anc.read_anc}
 
@@ -118,11 +126,18 @@ def read_markers_only(path, /, **options) -> Recording:
     return read(path, format=fmt, **options)
 
 
-def read_forces(path, /, *, cop_min_force_n) -> Recording:
+def read_forces(path, /, *, cop_min_force_n, plate_columns=None) -> Recording:
     """:func:`read` with the run's COP threshold [N] for every reader that gates
-    the COP, so ``forces.cop_threshold_n`` reaches the reader too."""
+    the COP, so ``forces.cop_threshold_n`` reaches the reader too.
+    ``plate_columns`` (a sequence of :class:`mot.PlateColumns`, a subject's
+    ``plates:`` mapping) declares the plates of a .mot/.sto."""
     fmt = detect_format(path)
     options = {"cop_min_force_n": cop_min_force_n} if "cop_min_force_n" in _options_of(fmt) else {}
+    if plate_columns is not None:
+        if fmt != "mot":
+            raise InputError(path, "plates", "plate names (a column mapping declares the plates of a "
+                             ".mot/.sto only)", f"a mapping for a {fmt} file")
+        options["plate_columns"] = tuple(plate_columns)
     return read(path, format=fmt, **options)
 
 

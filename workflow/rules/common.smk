@@ -4,7 +4,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from pipeline.adapters.subject import load_subject, validate as validate_document
+from pipeline.adapters.subject import load_subject, trial_files, validate as validate_document
 from pipeline.errors import InputError
 from pipeline.inertia.estimates import missing_inputs as missing_inertia_inputs
 
@@ -60,9 +60,8 @@ def trials(subject, *roles, needs=None):
 
 
 def raw_files(wildcards, key):
-    value = trial_entry(wildcards).get(key, [])
-    names = [value] if isinstance(value, str) else list(value)
-    return [RAW / wildcards.subject / name for name in names]
+    # an ExternalLoads .xml under forces brings the .mot it names
+    return trial_files(RAW / wildcards.subject, trial_entry(wildcards), key)
 
 
 def trial_out(subject, trial, name):

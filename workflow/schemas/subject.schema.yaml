@@ -140,9 +140,24 @@ properties:
         marker_rate_hz: {$ref: "#/definitions/positive"}
         force_rate_hz: {$ref: "#/definitions/positive"}
         plates:
-          description: Names of the plates to use (default all).
-          type: array
-          items: {type: string}
+          description: >-
+            Names of the plates to use (default all); or, for a .mot/.sto, a mapping of plate name
+            to its columns as OpenSim identifiers (a column name without its x/y/z): force
+            (required), point and torque (optional), body (optional, the body the load acts on).
+          oneOf:
+            - {type: array, items: {type: string}}
+            - type: object
+              minProperties: 1
+              propertyNames: {pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"}
+              additionalProperties:
+                type: object
+                additionalProperties: false
+                required: [force]
+                properties:
+                  force: {type: string, minLength: 1}
+                  point: {type: string, minLength: 1}
+                  torque: {type: string, minLength: 1}
+                  body: {type: string, minLength: 1}
         bone_markers:
           description: Anatomical markers defining the bone frame (soft-tissue tests).
           type: array
