@@ -62,7 +62,7 @@ NAMINGS = (
 )
 # Names that look like forces: listed when they form no plate, so a user sees
 # what to declare (an ExternalLoads file or a plates: mapping).
-FORCE_LIKE = re.compile(r"force|torque|moment|grf|cop", re.I)
+FORCE_LIKE = re.compile(r"force|torque|moment|grf|cop|^[fmt]_?[xyz][0-9]*$|^[fmt][0-9]+_?[xyz]$", re.I)
 QUANTITY = {"v": "force", "p": "point", "m": "torque"}
 TRANSLATION = re.compile(r"(_t[xyz]$)|trans", re.IGNORECASE)
 Y_UP = 1

@@ -101,11 +101,25 @@ def force_rows(subject: SubjectData) -> list:
         axis = e.get("vertical_axis")
         vertical = (sum(v[axis] for v in offsets.values()) if offsets and axis is not None else None)
         window = baseline.get("window_s")
-        rows.append((trial.name, trial.role, fmt.num(e.get("rate_hz"), 0), str(len(e.get("plates", []))),
+        coarse = not e.get("rate_check", {}).get("resolves_impact", True)
+        rows.append((trial.name, trial.role, fmt.num(e.get("rate_hz"), 0) + (" (coarse)" if coarse else ""),
+                     str(len(e.get("plates", []))),
                      f"{fmt.num(window[0], 3)}-{fmt.num(window[1], 3)}" if window else "none (as recorded)",
                      fmt.num(vertical, 1), fmt.num(baseline.get("noise_sd_n"), 2),
                      fmt.num(e.get("contact_threshold_n"), 0), fmt.num(e.get("touchdown_s"), 4)))
     return rows
+
+
+def rate_notices(subject: SubjectData) -> list:
+    """One notice per landing trial whose force rate cannot resolve the impact
+    (the forces stage's ``rate_check``): which results it makes unreliable."""
+    notices = []
+    for trial in subject.trials.values():
+        check = (trial.events or {}).get("rate_check") or {}
+        if trial.role == "landing" and check and not check.get("resolves_impact", True):
+            notices.append(f"{trial.name}: {check['message']}. Rates marked (coarse) above; landings.csv marks "
+                           "the trial impact_resolved = False and the summary marks its peak (coarse).")
+    return notices
 
 
 def body_weight_text(body_mass: dict, *, tolerance_fraction) -> tuple:
@@ -173,6 +187,8 @@ def add(doc, subject: SubjectData, run) -> list:
                    "noise SD in window (N)", "contact threshold (N)", "touchdown (s)"], rows,
                   note="Offset: the mean summed vertical force over the unloaded window, subtracted from the record. "
                        "Noise: the standard deviation of the summed vertical force in that window after removal.")
+        for text in rate_notices(subject):
+            doc.notice(text, label="Rate-limited")
     else:
         absent.append("force-plate baseline and noise: no force recordings")
         doc.notice("no trial has force-plate recordings.")

@@ -16,7 +16,10 @@ def _peak_bw(subject):
     if subject.landings is None or "peak_vertical_bw" not in subject.landings:
         return fmt.MISSING
     peaks = subject.landings["peak_vertical_bw"].to_numpy(dtype=float)
-    return fmt.pm(np.mean(peaks), np.std(peaks, ddof=1) if len(peaks) > 1 else None, 2)
+    text = fmt.pm(np.mean(peaks), np.std(peaks, ddof=1) if len(peaks) > 1 else None, 2)
+    # a force rate too coarse for the impact (landings.csv impact_resolved) makes the peak unreliable
+    resolved = subject.landings.get("impact_resolved")
+    return text + (" (coarse)" if resolved is not None and not resolved.astype(bool).all() else "")
 
 
 def _metrics(subject):
