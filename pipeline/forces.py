@@ -336,6 +336,10 @@ def landing_summary(vertical_force_n, /, *, time_s, contact: ContactEvents,
 # matched within 5 % over the first 15 ms; heel-first impact peaks arrive 5-10 ms
 # after touchdown, and the shortest sets what a rate must resolve.
 IMPACT_RISE_TIME_S = 0.005
+# Time from touchdown by which a heel-first impact peak has risen and fallen
+# [s]: twice the longest rise (10 ms) of the half-sine impact below. The fit
+# weighs these samples by what the rate resolves (pipeline.fit.residuals).
+IMPACT_SPAN_S = 0.020
 # Largest worst-case shortfall of the sampled impact peak (fraction of the peak)
 # accepted without a warning: our choice, the seed's own 5 % agreement over the
 # impact window.

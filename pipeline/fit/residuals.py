@@ -2,7 +2,8 @@
 
 ``grf``: the vertical GRF in the objective's windows, (model - recorded) /
 (unit fraction x recorded peak), times weight / sqrt(samples in the window)
-(dimensionless);
+(dimensionless), the windows first weighted by what the trial's force rate
+resolves of the impact (:func:`rate_weighted_windows`);
 ``angles``: bone and soft-tissue segment angles at the trial's angle time,
 (model - measured) / tolerance, wrapped to (-180, 180] deg first.
 
@@ -18,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from model.results_table import ground_force_sums
+from pipeline.forces import IMPACT_SPAN_S, PEAK_SHORTFALL_LIMIT, rate_resolution
 
 PENALTY = 100.0     # 100 units (100 % of the peak GRF at the default 1 % unit; 100 angle tolerances) per residual
 
@@ -39,6 +41,50 @@ def wrap_deg(angle):
     """Angles [deg] wrapped to (-180, 180] (docs/model-parameters.md)."""
     wrapped = (np.asarray(angle, dtype=float) + 180.0) % 360.0 - 180.0
     return np.where(wrapped == -180.0, 180.0, wrapped)
+
+
+def rate_weighted_windows(windows, /, *, sample_interval_s: float) -> tuple:
+    """The GRF windows ((start_s, end_s, weight), ...) weighted by what a force
+    sampled every ``sample_interval_s`` [s] resolves of the impact.
+
+    A rate that resolves the impact (:func:`pipeline.forces.rate_resolution`)
+    leaves the windows as they are. Otherwise the samples of the impact itself,
+    from touchdown to IMPACT_SPAN_S plus half a sample (touchdown is known only
+    to a sample; the half keeps a sample off the boundary), are split off every
+    window that holds them, with their weight times limit / shortfall: a window
+    whose sampled peak can be ``shortfall`` low (all of it at 100 Hz) counts as
+    much as one off by the accepted limit, not as a resolved peak. Each part
+    keeps its share sqrt(duration fraction) of the window's weight, so splitting
+    alone does not change the cost (the residuals divide by sqrt(samples)).
+    """
+    check = rate_resolution(1.0 / sample_interval_s)
+    if check["resolves_impact"]:
+        return tuple(windows)
+    factor = PEAK_SHORTFALL_LIMIT / check["peak_shortfall_max"]
+    split = IMPACT_SPAN_S + sample_interval_s / 2.0
+    out = []
+    for start, end, weight in windows:
+        span = end - start
+        if span <= 0 or start >= split:
+            out.append((start, end, weight))
+            continue
+        cut = min(end, split)
+        out.append((start, cut, weight * factor * np.sqrt((cut - start) / span)))
+        if end > split:
+            out.append((cut, end, weight * np.sqrt((end - cut) / span)))
+    return tuple(out)
+
+
+def rate_weighting_text(windows, /, *, sample_interval_s: float) -> str | None:
+    """One sentence on how :func:`rate_weighted_windows` weighs a trial's
+    windows (None when the rate resolves the impact and nothing changes)."""
+    weighted = rate_weighted_windows(windows, sample_interval_s=sample_interval_s)
+    if weighted == tuple(windows):
+        return None
+    parts = ", ".join(f"{1e3 * a:g}-{1e3 * b:g} ms x{w:.3g}" for a, b, w in weighted)
+    return (f"force sampled every {1e3 * sample_interval_s:.3g} ms does not resolve the impact: its samples "
+            f"(0-{1e3 * (IMPACT_SPAN_S + sample_interval_s / 2):g} ms) weighed by what the rate resolves "
+            f"(GRF windows {parts})")
 
 
 def grf_residuals(table, trial, *, shift_s: float, windows, unit_fraction: float = 0.01) -> np.ndarray:
@@ -88,7 +134,8 @@ def angle_residuals(table, params, trial, *, shift_s: float, tolerance_deg: floa
 
 def trial_residuals(table, params, trial, *, shift_s: float, objective) -> dict:
     """{"grf": array, "angles": array} (a channel absent from the objective is empty)."""
-    out = {"grf": grf_residuals(table, trial, shift_s=shift_s, windows=objective.grf_windows,
+    windows = rate_weighted_windows(objective.grf_windows, sample_interval_s=trial.sample_interval_s)
+    out = {"grf": grf_residuals(table, trial, shift_s=shift_s, windows=windows,
                                 unit_fraction=objective.grf_unit_fraction)}
     if objective.angle_tolerance_deg is not None:
         out["angles"], _ = angle_residuals(table, params, trial, shift_s=shift_s,

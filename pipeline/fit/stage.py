@@ -20,7 +20,7 @@ from pipeline.fit.engine import fit
 from pipeline.fit.loads import table5
 from pipeline.fit.metrics import SEED_METRICS, grf_metrics
 from pipeline.fit.problem import TrialData
-from pipeline.fit.residuals import segment_angles_deg, wrap_deg
+from pipeline.fit.residuals import rate_weighting_text, segment_angles_deg, wrap_deg
 from pipeline.fit.staged import StagedOptions, shift_only, staged_fit
 from pipeline.fit.uncertainty import DEFAULT_REPLICATES, DEFAULT_SEED, bootstrap
 
@@ -121,6 +121,9 @@ def fit_subject(params, /, *, trials, fit_trial: str, touchdown_angles_deg=None,
         if "heel" not in first:
             warnings.append(f"trial {trial.name}: first contact {', '.join(first) or 'unknown'}, not heel-first as "
                             "the seed's landings: fitted anyway (the seed's passive heel-pad phase may not apply)")
+        weighting = rate_weighting_text(options.staged.grf_windows, sample_interval_s=trial.sample_interval_s)
+        if weighting:
+            warnings.append(f"trial {trial.name}: {weighting}")
     fitted_trial = by_name[fit_trial]
     say(f"fitting trial {fit_trial}; validating on {', '.join(n for n in by_name if n != fit_trial) or 'none'}")
     staged = staged_fit(params, fit_trial=fitted_trial, options=options.staged, progress=say)
