@@ -292,3 +292,49 @@ def test_external_loads_under_forces_in_a_subject(tmp_path):
     (folder / "walk_grf.mot").unlink()
     with pytest.raises(InputError, match=r"trials.drop.forces: .*'walk_grf.mot', which does not exist"):
         load_subject(subject)
+
+
+# --- inspect: the plates, their columns and the rate warning -------------------------
+
+def test_inspect_shows_the_three_plates_their_columns_and_the_rate_warning(tmp_path, capsys):
+    from pipeline.cli import main
+
+    columns = sum((plate_columns(f"ground_force_{k}_v", f"ground_force_{k}_p", f"ground_force_{k}_m")
+                   for k in (1, 2, 3)), [])
+    path = tmp_path / "DJ1_grf.mot"
+    path.write_text(mot_text(columns, rows_for(3, n=40)))
+    assert main(["inspect", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "force plates: 3 (1, 2, 3)" in out
+    for k in (1, 2, 3):
+        assert (f"plate {k}: force ground_force_{k}_v{{x,y,z}}, point ground_force_{k}_p{{x,y,z}}, "
+                f"torque ground_force_{k}_m{{x,y,z}}") in out
+    warning = [line.strip() for line in out.splitlines() if "warning: force rate" in line]
+    # 100 Hz: a sample every 10 ms against a 5 ms rise, so the peak can fall between samples
+    assert len(warning) == 1 and "every 10 ms" in warning[0] and "missed" in warning[0]
+    assert "other channels" not in out
+
+
+def test_inspect_lists_force_like_columns_that_form_no_plate(tmp_path, capsys):
+    from pipeline.cli import main
+
+    path = tmp_path / "drop.mot"
+    path.write_text(mot_text(LOOSE, [[*F, *P, 1.0] for _ in range(4)]))
+    assert main(["inspect", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "force plates: none; 7 columns look like forces but match no plate naming" in out
+    assert "Fx1, Fy1, Fz1, COPx1, COPy1, COPz1, Tz1" in out and "ExternalLoads" in out
+
+
+def test_real_opencap_file_plates_named_by_side_and_number_resolve_the_impact(capsys):
+    """The realdata OpenCap file (R_, L_ and 3_ prefixes, 2000 Hz): its three plates with
+    their columns, and no rate warning (0.5 ms samples against a 5 ms rise)."""
+    from pipeline.cli import main
+    from tests.test_readers_text import DATA
+
+    path = DATA / "opencap-dropjump" / "DJ1_forces_1.45-1.55s.mot"
+    assert main(["inspect", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "force plates: 3 (R, L, 3)" in out
+    assert "plate 3: force 3_ground_force_v{x,y,z}, point 3_ground_force_p{x,y,z}, torque 3_ground_torque_{x,y,z}" in out
+    assert "warning: force rate" not in out and "force rate: resolves an impact rising in 5 ms" in out
