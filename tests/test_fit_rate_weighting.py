@@ -11,7 +11,8 @@ import numpy as np
 import pytest
 
 from pipeline.fit.problem import Objective, TrialData
-from pipeline.fit.residuals import rate_weighted_windows, rate_weighting_text, trial_residuals
+from pipeline.fit.residuals import (rate_sample_weights, rate_weighted_windows, rate_weighting_text,
+                                    trial_residuals)
 from pipeline.forces import PEAK_SHORTFALL_LIMIT
 
 WINDOWS = ((0.0, 0.05, 2.0), (0.05, 0.10, 1.0))
@@ -107,3 +108,22 @@ def test_at_100_hz_an_impact_peak_the_samples_straddle_counts_at_most_the_accept
     # whole first window (weight 2): a real 100 Hz record cannot pull the model's impact peak around
     limit_cost = 0.5 * (2.0 * PEAK_SHORTFALL_LIMIT / 0.01) ** 2
     assert np.abs(impact_cost(True)).max() <= limit_cost
+
+
+def test_the_diagnosis_weighs_each_impact_sample_as_the_fit_weighs_its_window():
+    """Sample by sample (the diagnosis's held-out error and BIC): 1 at rates that resolve the
+    impact; at 100 Hz the samples at 0, 10 and 20 ms weigh limit / shortfall, later ones 1.
+    The fit's split window gives each impact sample the same factor where its samples share
+    the window as its duration does (3 of 6 samples in 0-25 ms of 0-50 ms)."""
+    time_1200 = np.arange(0.0, 0.2 + 1e-9, 1 / 1200)
+    assert np.array_equal(rate_sample_weights(time_1200, sample_interval_s=1 / 1200), np.ones_like(time_1200))
+    time = recorded(100.0).time_s
+    weights = rate_sample_weights(time, sample_interval_s=0.01)
+    impact = time < 0.025
+    assert list(time[impact]) == pytest.approx([0.0, 0.01, 0.02])
+    assert np.all(weights[impact] == PEAK_SHORTFALL_LIMIT) and np.all(weights[~impact] == 1.0)
+    # the fit's impact part of window 1: per-sample weight 2 x limit x sqrt(0.5) / sqrt(3 samples),
+    # against 2 / sqrt(6 samples) for the whole 0-50 ms window at full weight
+    windows = rate_weighted_windows(WINDOWS, sample_interval_s=0.01)
+    per_sample = (windows[0][2] / np.sqrt(3)) / (WINDOWS[0][2] / np.sqrt(6))
+    assert per_sample == pytest.approx(PEAK_SHORTFALL_LIMIT)

@@ -56,6 +56,8 @@ NAMINGS = [
     ("ground_force1_v", "ground_force1_p", "ground_torque1_", "1"),         # no underscore
     ("force1_v", "force1_p", "torque1_", "1"),                              # GaitDynamics
     ("ground_force_v", "ground_force_p", "ground_force_m", "plate1"),
+    ("ground_force_calcn_r_v", "ground_force_calcn_r_p", "ground_force_calcn_r_m", "calcn_r"),  # AddBiomechanics
+    ("ground_force_calcn_r_v", "ground_force_calcn_r_p", "ground_torque_calcn_r_", "calcn_r"),
 ]
 
 
@@ -101,6 +103,38 @@ def test_three_numbered_plates_at_100_hz(tmp_path):
     assert [p.name for p in rec.forces.plates] == ["1", "2", "3"]
     assert rec.forces.rate_hz == pytest.approx(100.0)
     assert rec.analog is None                                      # every column belongs to a plate
+
+
+def addbiomechanics_text(columns, rows):
+    """AddBiomechanics' OpenSim 4.1 header: no name line, nColumns before nRows."""
+    lines = [f"nColumns={len(columns) + 1}", f"nRows={len(rows)}", "DataType=double", "version=3",
+             "OpenSimVersion=4.1", "endheader", "\t".join(["time", *columns])]
+    lines += ["\t".join(f"{v:g}" for v in (1.5 + k / RATE_HZ, *row)) for k, row in enumerate(rows)]
+    return "\n".join(lines) + "\n"
+
+
+def test_addbiomechanics_exports_per_foot_and_per_plate(tmp_path):
+    """AddBiomechanics writes, per trial, <trial>_grf.mot with one load per foot named by its
+    body (ground_force_calcn_r_vx ...) and <trial>_grf_raw.mot with the lab's plates numbered
+    (ground_force_1_vx ..., only the vertical torque nonzero), both at the marker rate and
+    trimmed to the trial's time range."""
+    feet = [f"ground_force_calcn_{side}_{q}{a}" for side in "rl" for q in "vpm" for a in "xyz"]
+    left = F * np.array([0.5, 0.8, -1.0])
+    path = tmp_path / "DJ1_grf.mot"
+    path.write_text(addbiomechanics_text(feet, [[*F, *P, *T, *left, *(P - 0.3), *(-T)] for _ in range(5)]))
+    right, other = read(path).forces.plates
+    assert (right.name, other.name) == ("calcn_r", "calcn_l")
+    assert np.allclose(other.force_n, left) and np.allclose(other.cop_m, P - 0.3)
+    assert np.allclose(right.moment_nm, np.cross(P, F) + T) and np.allclose(other.free_moment_nm, -T[1])
+    plates = sum((plate_columns(f"ground_force_{k}_v", f"ground_force_{k}_p", f"ground_force_{k}_m")
+                  for k in (1, 2, 3)), [])
+    raw = tmp_path / "DJ1_grf_raw.mot"
+    unloaded = [0.0] * 9
+    raw.write_text(addbiomechanics_text(plates, [[*F, *P, *T, *left, *P, *T, *unloaded] for _ in range(5)]))
+    recording = read(raw)
+    assert [p.name for p in recording.forces.plates] == ["1", "2", "3"] and recording.analog is None
+    assert recording.forces.time_s[0] == pytest.approx(1.5) and recording.forces.rate_hz == pytest.approx(100.0)
+    assert np.allclose(recording.forces.plates[1].force_n, left) and np.allclose(recording.forces.plates[2].force_n, 0)
 
 
 def test_a_plate_without_torque_has_zero_torque_and_without_point_no_cop(tmp_path):

@@ -14,7 +14,10 @@ diagnosis span (0-200 ms by default; % of that trial's recorded peak; also
 0-15, 0-40, 0-100, 40-100 ms and the peak error). The information criterion
 is BIC on the fit trials' vertical GRF samples over the span with the noise known (the plate noise, section 3 of
 docs/diagnosis.md): chi2 = RSS / sigma^2, BIC = chi2 + k ln n, k the number
-of parameters the extension adds.
+of parameters the extension adds. The span's RMS and the BIC weigh the
+impact's samples by what the force rate resolves
+(:func:`pipeline.fit.residuals.rate_sample_weights`; all 1 at rates that
+resolve the impact).
 """
 from __future__ import annotations
 
@@ -28,7 +31,7 @@ from pipeline.diagnosis.candidates import clip_start, free_parameters, outer_gri
 from pipeline.fit.engine import fit
 from pipeline.fit.metrics import grf_metrics
 from pipeline.fit.problem import Objective, time_shift_parameters
-from pipeline.fit.residuals import fit_columns, grf_residuals
+from pipeline.fit.residuals import fit_columns, grf_residuals, rate_sample_weights
 from pipeline.fit.staged import shift_only
 
 # residual evaluations of a candidate's refit (the fit stage allows 40 per stage; the refit starts at
@@ -63,10 +66,14 @@ def held_out_metrics(params, trials, *, objective: Objective, rate_hz: float) ->
                               trial.grf_y_n, shift_s=shift)
         time, residual = grf_errors_n(params, trial, shift_s=shift, rate_hz=rate_hz, span_s=span)
 
-        def rms(mask):
-            return 100.0 * float(np.sqrt(np.mean(residual[mask] ** 2))) / trial.peak_grf_n
+        # the span's score weighs the impact's samples by what the force rate resolves (1 at a rate
+        # that resolves it): the held-out structure is judged as the fit weighs the record
+        weight = rate_sample_weights(time, sample_interval_s=trial.sample_interval_s)
+
+        def rms(mask, w=1.0):
+            return 100.0 * float(np.sqrt(np.mean((w * residual)[mask] ** 2))) / trial.peak_grf_n
         metrics["rms_error_percent"]["40-100"] = rms((time >= 0.040 - 1e-9) & (time <= 0.100 + 1e-9))
-        metrics["rms_error_percent"]["span"] = rms(time >= -1e-9)
+        metrics["rms_error_percent"]["span"] = rms(time >= -1e-9, weight)
         out[trial.name] = {"shift_s": shift, "rms_error_percent": metrics["rms_error_percent"],
                            "peak_grf_error_percent": metrics["peak_grf_error_percent"],
                            "time_s": time, "residual_n": residual}
@@ -77,7 +84,9 @@ def bic(params, trials, *, shifts: dict, noise_n: float, rate_hz: float, added: 
     """{"chi2", "n", "k_added", "bic"} on the fit trials' vertical GRF over 0-span_s."""
     rss, n = 0.0, 0
     for trial in trials:
-        _, error = grf_errors_n(params, trial, shift_s=shifts.get(trial.name, 0.0), rate_hz=rate_hz, span_s=span_s)
+        time, error = grf_errors_n(params, trial, shift_s=shifts.get(trial.name, 0.0), rate_hz=rate_hz,
+                                   span_s=span_s)
+        error = error * rate_sample_weights(time, sample_interval_s=trial.sample_interval_s)   # noise / weight
         rss += float(error @ error)
         n += error.size
     chi2 = rss / noise_n ** 2

@@ -75,6 +75,22 @@ def rate_weighted_windows(windows, /, *, sample_interval_s: float) -> tuple:
     return tuple(out)
 
 
+def rate_sample_weights(time_s, /, *, sample_interval_s: float) -> np.ndarray:
+    """Per-sample weights of a GRF record at ``time_s`` [s from touchdown]: the
+    factor :func:`rate_weighted_windows` gives the impact's samples (touchdown to
+    IMPACT_SPAN_S plus half a sample) at a rate that cannot resolve the impact,
+    1 elsewhere and at every rate that resolves it. For scores computed sample
+    by sample (the diagnosis's held-out error and BIC): a weight w is the plate
+    noise read as noise / w, the impact's timing uncertainty added to it."""
+    time_s = np.asarray(time_s, dtype=float)
+    check = rate_resolution(1.0 / sample_interval_s)
+    if check["resolves_impact"]:
+        return np.ones_like(time_s)
+    factor = PEAK_SHORTFALL_LIMIT / check["peak_shortfall_max"]
+    split = IMPACT_SPAN_S + sample_interval_s / 2.0
+    return np.where((time_s >= -1e-9) & (time_s < split), factor, 1.0)
+
+
 def rate_weighting_text(windows, /, *, sample_interval_s: float) -> str | None:
     """One sentence on how :func:`rate_weighted_windows` weighs a trial's
     windows (None when the rate resolves the impact and nothing changes)."""

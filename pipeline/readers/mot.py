@@ -15,7 +15,8 @@ frame, Y up). Each plate is a key, and every naming in use is read
   ``<key>ground_torque_{x,y,z}`` with ``<key>`` empty, ``1_``, ``R_`` ... ;
 * ``ground_force_<key>_v{x,y,z}``, ``ground_force_<key>_p{x,y,z}``, and the
   torque as ``ground_force_<key>_m{x,y,z}`` or ``ground_torque_<key>_{x,y,z}``
-  (``ground_force1_vx`` without the underscore too);
+  (``ground_force1_vx`` without the underscore too; the key may hold
+  underscores, as AddBiomechanics' body names ``ground_force_calcn_r_vx``);
 * ``force<N>_v{x,y,z}``, ``force<N>_p{x,y,z}``, ``torque<N>_{x,y,z}``.
 
 A plate needs its three force columns; its point and its torque are optional
@@ -51,9 +52,10 @@ NAMINGS = (
      "<key>ground_force_v/p/m{x,y,z}: OpenSim's examples (ground_force_vx, 1_ground_force_vx), OpenCap (R_)"),
     (re.compile(r"^(?P<key>.*?)_?ground_torque_(?P<axis>[xyz])$", re.I),
      "<key>ground_torque_{x,y,z}"),
-    (re.compile(r"^ground_force_?(?P<key>[a-z0-9]+)_(?P<q>[vpm])(?P<axis>[xyz])$", re.I),
-     "ground_force_<key>_v/p/m{x,y,z}: OpenSim's C3D export scripts, Moco (ground_force_r_vx), ground_force1_vx"),
-    (re.compile(r"^ground_(?:torque|moment)_?(?P<key>[a-z0-9]+)_(?P<axis>[xyz])$", re.I),
+    (re.compile(r"^ground_force_?(?P<key>[a-z0-9]+(?:_[a-z0-9]+)*?)_(?P<q>[vpm])(?P<axis>[xyz])$", re.I),
+     "ground_force_<key>_v/p/m{x,y,z}: OpenSim's C3D export scripts, Moco (ground_force_r_vx), "
+     "AddBiomechanics (ground_force_calcn_r_vx, a key of several words), ground_force1_vx"),
+    (re.compile(r"^ground_(?:torque|moment)_?(?P<key>[a-z0-9]+(?:_[a-z0-9]+)*?)_(?P<axis>[xyz])$", re.I),
      "ground_torque_<key>_{x,y,z}, ground_moment_<key>_{x,y,z}"),
     (re.compile(r"^force(?P<key>[0-9]+)_(?P<q>[vpm])(?P<axis>[xyz])$", re.I),
      "force<N>_v/p{x,y,z}: GaitDynamics"),
