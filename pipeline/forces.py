@@ -269,6 +269,21 @@ def detect_contact(vertical_force_n, /, *, time_s, threshold_n: float = CONTACT_
                          float(threshold_n))
 
 
+def loaded_start(vertical_force_n, /, *, time_s, contact: ContactEvents) -> str | None:
+    """One sentence when the record starts loaded (its first sample above the
+    contact threshold), None otherwise: a contact before the record's start has
+    no touchdown in it, so :func:`detect_contact` took the first landing after a
+    flight. An export trimmed to a trial's time range (AddBiomechanics' GRF files
+    start inside the drop landing) gives this; so does standing on the plate."""
+    force = np.asarray(vertical_force_n, dtype=float)
+    if not (np.isfinite(force[0]) and force[0] > contact.threshold_n):
+        return None
+    return (f"the record starts loaded ({force[0]:.0f} N at {float(time_s[0]):g} s, above the {contact.threshold_n:g} N "
+            f"contact threshold): the contact under way there has no touchdown in the record (a file trimmed to "
+            f"the trial's time range, or standing on the plate), so the landing analysed is the first after a "
+            f"flight, at {contact.touchdown_s:g} s")
+
+
 def contact_peak_index(vertical_force_n, /, *, contact: ContactEvents) -> int:
     """Index of the largest vertical force [N] between touchdown and lift-off
     (the record's end when it ends in contact)."""

@@ -4,7 +4,8 @@ import pytest
 
 from pipeline.errors import InputError
 from pipeline.bodymass import body_weight_from_quiet_standing, resolve_body_mass
-from pipeline.forces import detect_contact, force_table, landing_summary, remove_baseline, sum_plates
+from pipeline.forces import (detect_contact, force_table, landing_summary, loaded_start, remove_baseline,
+                             sum_plates)
 from pipeline.recording import ForcePlate, ForcePlates
 
 RATE_HZ = 1200.0
@@ -171,6 +172,25 @@ def test_touchdown_and_liftoff_at_known_samples(standing_first):
     assert events.touchdown_index == touchdown      # impact starts at 850 N > 20 N
     assert events.touchdown_s == pytest.approx(t[touchdown])
     assert events.liftoff_index == liftoff
+
+
+def test_a_record_that_starts_loaded_says_which_landing_is_analysed():
+    """A drop jump exported trimmed to the trial's time range starts inside the drop
+    landing: that landing's touchdown is not in the record, and the landing after the
+    jump's flight is the one found; standing first gives the same sentence. A record
+    that starts in flight says nothing."""
+    t, force, touchdown, _ = synthetic_drop(standing_first=False)
+    jump = np.concatenate([force[touchdown + 30:], np.zeros(300), force[touchdown:]])   # into the landing, flight, landing
+    time = np.arange(len(jump)) / RATE_HZ
+    events = detect_contact(jump, time_s=time)
+    assert events.touchdown_index == len(jump) - len(force) + touchdown     # the second landing
+    text = loaded_start(jump, time_s=time, contact=events)
+    assert text.startswith(f"the record starts loaded ({jump[0]:.0f} N at 0 s")
+    assert f"at {events.touchdown_s:g} s" in text
+    standing = synthetic_drop(standing_first=True)
+    assert "starts loaded (850 N" in loaded_start(standing[1], time_s=standing[0],
+                                                  contact=detect_contact(standing[1], time_s=standing[0]))
+    assert loaded_start(force, time_s=t, contact=detect_contact(force, time_s=t)) is None
 
 
 def test_no_touchdown_is_an_input_error():

@@ -97,10 +97,14 @@ def test_the_exported_layout_is_read_as_its_three_plates(run):
 def test_the_subject_runs_through_the_workflow_with_one_rate_warning_per_trial(run):
     work, result = run
     assert result.returncode == 0, result.stderr[-4000:]
-    warnings = [line for line in result.stderr.splitlines() if line.startswith("warning:") and "force rate" in line]
-    assert len([w for w in warnings if "DJ1_grf.mot" in w]) == 1, warnings
-    assert len([w for w in warnings if "DJ2_grf.mot" in w]) == 1, warnings
-    text = warnings[0]
+    # each trial's forces log holds what its job printed (the rule tees it there)
+    logs = {trial: (work / "processed" / SUBJECT / "logs" / "forces" / f"{trial}.log").read_text()
+            for trial in ("DJ1", "DJ2")}
+    warnings = {trial: [line for line in text.splitlines() if line.startswith("warning:") and "force rate" in line]
+                for trial, text in logs.items()}
+    assert len(warnings["DJ1"]) == 1 and "DJ1_grf.mot" in warnings["DJ1"][0], logs["DJ1"]
+    assert len(warnings["DJ2"]) == 1 and "DJ2_grf.mot" in warnings["DJ2"][0], logs["DJ2"]
+    text = warnings["DJ1"][0]
     assert "10 ms" in text and "rising to its peak in 5 ms" in text
     assert "impact peak, time to peak, loading rate" in text
     assert (work / "reports" / SUBJECT / "validation.pdf").is_file()

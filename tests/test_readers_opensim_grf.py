@@ -137,6 +137,21 @@ def test_addbiomechanics_exports_per_foot_and_per_plate(tmp_path):
     assert np.allclose(recording.forces.plates[1].force_n, left) and np.allclose(recording.forces.plates[2].force_n, 0)
 
 
+def test_inspect_warns_when_an_export_trimmed_inside_a_landing_starts_loaded(tmp_path, capsys):
+    """AddBiomechanics trims its GRF files to the trial's time range, which starts inside
+    the drop landing: inspect says the record starts loaded and which landing is found."""
+    from pipeline.cli import main
+
+    columns = plate_columns("ground_force_1_v", "ground_force_1_p", "ground_force_1_m")
+    loaded, flight = plate_values(True), plate_values(False)
+    path = tmp_path / "DJ1_grf_raw.mot"
+    path.write_text(addbiomechanics_text(columns, [loaded] * 5 + [flight] * 30 + [loaded] * 5))
+    assert main(["inspect", str(path)]) == 0
+    out = capsys.readouterr().out
+    assert "touchdown (first rise above 20 N after flight): 1.8500 s" in out      # 1.5 s + 35 samples
+    assert "warning: the record starts loaded (700 N at 1.5 s" in out and "first after a flight, at 1.85 s" in out
+
+
 def test_a_plate_without_torque_has_zero_torque_and_without_point_no_cop(tmp_path):
     path = tmp_path / "forces.mot"
     path.write_text(mot_text(plate_columns("force1_v", "force1_p") + plate_columns("force2_v"),

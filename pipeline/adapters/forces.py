@@ -53,6 +53,9 @@ def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
                                               min_flight_s=min_flight_s)
     except InputError as error:
         raise error.with_file(source) from None
+    start = plate_forces.loaded_start(vertical, time_s=time_s, contact=contact)
+    if start:
+        warn(source, "force start", start)
     peak = plate_forces.contact_peak_index(vertical, contact=contact)
     return {"touchdown_s": contact.touchdown_s, "touchdown_index": contact.touchdown_index,
             "liftoff_s": contact.liftoff_s, "liftoff_index": contact.liftoff_index,

@@ -47,7 +47,7 @@ def _marker_lines(markers, *, all_labels=False) -> list[str]:
 
 
 def _plate_lines(forces, threshold_n, notes=()) -> list[str]:
-    from pipeline.forces import detect_contact, rate_resolution
+    from pipeline.forces import detect_contact, loaded_start, rate_resolution
 
     up = forces.vertical_axis
     lines = [f"force plates: {len(forces.plates)} ({', '.join(p.name for p in forces.plates)}) at "
@@ -75,6 +75,9 @@ def _plate_lines(forces, threshold_n, notes=()) -> list[str]:
     try:
         contact = detect_contact(vertical, time_s=forces.time_s, threshold_n=threshold_n)
         lines.append(f"  touchdown (first rise above {threshold_n:g} N after flight): {contact.touchdown_s:.4f} s")
+        start = loaded_start(vertical, time_s=forces.time_s, contact=contact)
+        if start:
+            lines.append(f"  warning: {start}")
     except InputError:
         lines.append(f"  touchdown: none found (no rise above {threshold_n:g} N after a flight phase)")
     return lines
