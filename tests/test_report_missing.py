@@ -63,6 +63,21 @@ def test_a_threshold_of_100_percent_or_more_is_said_in_words_not_printed_as_a_ra
     assert "120" not in text
 
 
+def test_nothing_missing_above_the_ordinary_misfit_says_the_residual_is_white_not_within():
+    """A short, coarse record (11 samples over 0-100 ms at 100 Hz) can leave a held-out error above
+    the ordinary misfit whose residual the whiteness test cannot tell from noise: the verdict is
+    nothing_missing, and the sentence must not call 8.4 % within a 1.2 % misfit."""
+    verdict = {"verdict": "nothing_missing", "chosen": None, "partial": None}
+    mismatch = {"span_s": 0.1, "sign": 1, "peak_bw": 0.4, "start_s": 0.02, "end_s": 0.05, "held_out_rms_percent": 8.4,
+                "frequency_hz": None, "spectrum_dominant_hz": 18.0, "feature": None, "signal": "vertical GRF"}
+    structure = THRESHOLDS["structure_threshold_percent"]
+    text = finding(verdict, mismatch, {"rms_percent": 8.4, "whiteness_p": 0.3}, thresholds=THRESHOLDS)
+    assert f"(8.4 % of the peak over 0-100 ms) exceeds the base model's ordinary misfit ({structure:.1f} %" in text
+    assert "cannot be told from noise (whiteness p = 0.3)" in text and "within" not in text
+    within = finding(verdict, mismatch, {"rms_percent": structure / 2}, thresholds=THRESHOLDS)
+    assert "is within the base model's ordinary misfit" in within
+
+
 def test_a_long_address_breaks_after_a_separator_not_mid_word():
     from pipeline.report.layout import text_width_in, wrap
     address = "trunk_coupling.axial.k1_n_per_m"

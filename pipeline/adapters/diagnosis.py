@@ -16,7 +16,7 @@ from model.files import read_parameter_file
 from pipeline.adapters import files
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
-from pipeline.errors import InputError
+from pipeline.errors import InputError, warn
 
 QUIET_WINDOW_S = (-0.200, -0.020)      # the unloaded plate before touchdown (flight), for the plate noise
 HEADER = "# The base refitted over the diagnosis span (docs/diagnosis.md); layout: docs/model-parameters.md\n"
@@ -57,8 +57,26 @@ def _context(inputs, base_path=None, *, span_s):
                          span_s=span_s, max_evaluations=1)
 
 
+def _rate_warning(context, *, source) -> None:
+    """One warning when a trial's force rate cannot resolve the impact: what the diagnosis does
+    about it and why its verdict then rests on the later part of the landing."""
+    from pipeline.fit.residuals import rate_sample_weights
+    from pipeline.forces import rate_resolution
+
+    trials = [t for t in context.fit_trials + context.held_out
+              if not rate_resolution(1.0 / t.sample_interval_s)["resolves_impact"]]
+    if trials:
+        worst = max(trials, key=lambda t: t.sample_interval_s)
+        factor = float(rate_sample_weights([0.0], sample_interval_s=worst.sample_interval_s)[0])
+        warn(source, "force rate", f"trials {', '.join(t.name for t in trials)} are sampled every "
+             f"{1e3 * worst.sample_interval_s:.3g} ms or coarser, too coarse for the impact: the diagnosis weighs "
+             f"the impact's samples x{factor:.2g} in its refits, held-out error and BIC, and its thresholds were "
+             "calibrated on null subjects sampled at 1200 Hz, so its verdict rests on the later part of the landing")
+
+
 def diagnose_rank(*, span_s, out, base, **inputs):
     context = _context(_inputs(**inputs), span_s=span_s)
+    _rate_warning(context, source=inputs["grf"])
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
     files.write_json(out, stage.rank(context))
 

@@ -108,7 +108,12 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
             text += (f"; the best, {' plus '.join(partial['names'])}, lowers it from {base['rms_percent']:.1f} % to "
                      f"{partial['rms_percent']:.1f} % but leaves a structured residual")
         return text + ". Physics outside the library is the likely cause."
+    structure = thresholds["structure_threshold_percent"]
+    if base["rms_percent"] <= structure:
+        misfit = f"is within the base model's ordinary misfit ({structure:.1f} %, calibrated on null subjects)"
+    else:       # above the misfit, but the residual is indistinguishable from noise (decide.WHITENESS_P)
+        misfit = (f"exceeds the base model's ordinary misfit ({structure:.1f} %, calibrated on null subjects) but its "
+                  f"residual cannot be told from noise (whiteness p = {base.get('whiteness_p', float('nan')):.2g})")
     return (f"Nothing detectable is missing: the held-out RMS error ({base['rms_percent']:.1f} % of the peak over "
-            f"0-{1000 * mismatch['span_s']:.0f} ms) is within the base model's ordinary misfit ({thresholds['structure_threshold_percent']:.1f} %, "
-            f"calibrated on null subjects), and no library extension lowers it by more than its own calibrated "
-            f"threshold ({_threshold_text(thresholds)}).")
+            f"0-{1000 * mismatch['span_s']:.0f} ms) {misfit}, and no library extension lowers it by more than its "
+            f"own calibrated threshold ({_threshold_text(thresholds)}).")
