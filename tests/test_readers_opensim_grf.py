@@ -152,6 +152,22 @@ def test_inspect_warns_when_an_export_trimmed_inside_a_landing_starts_loaded(tmp
     assert "warning: the record starts loaded (700 N at 1.5 s" in out and "first after a flight, at 1.85 s" in out
 
 
+def test_a_trimmed_landing_shorter_than_the_diagnosis_span_names_the_file_and_the_setting():
+    """A trimmed export leaves 100 ms after the landing it finds: the diagnosis (0-200 ms by
+    default) stops with one line naming landing_grf.csv, the trial and diagnosis.span_s."""
+    from types import SimpleNamespace
+
+    from pipeline.adapters.diagnosis import _check_span
+
+    trimmed = SimpleNamespace(name="DJ2", time_s=np.arange(-0.05, 0.1 + 1e-9, 0.01))
+    _check_span([trimmed], span_s=0.1, grf="landing_grf.csv")                   # covered: nothing said
+    with pytest.raises(InputError) as error:
+        _check_span([trimmed], span_s=0.2, grf="processed/s/landing_grf.csv")
+    message = str(error.value)
+    assert message.startswith("processed/s/landing_grf.csv: trial DJ2: expected a recorded GRF covering")
+    assert "diagnosis.span_s in config.yaml" in message and message.endswith("got 0-0.100 s")
+
+
 def test_a_plate_without_torque_has_zero_torque_and_without_point_no_cop(tmp_path):
     path = tmp_path / "forces.mot"
     path.write_text(mot_text(plate_columns("force1_v", "force1_p") + plate_columns("force2_v"),

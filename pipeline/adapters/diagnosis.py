@@ -74,8 +74,20 @@ def _rate_warning(context, *, source) -> None:
              "calibrated on null subjects sampled at 1200 Hz, so its verdict rests on the later part of the landing")
 
 
+def _check_span(recorded, *, span_s, grf) -> None:
+    """Every landing's record covers the diagnosis span, else one line naming the file and the
+    setting (a GRF export trimmed to the trial's time range can hold 100 ms after touchdown)."""
+    for trial in recorded:
+        if trial.time_s[-1] < span_s - 1e-6:
+            raise InputError(grf, f"trial {trial.name}", f"a recorded GRF covering the diagnosis span 0-{span_s:g} s "
+                             "after touchdown (diagnosis.span_s in config.yaml sets the span)",
+                             f"0-{trial.time_s[-1]:.3f} s")
+
+
 def diagnose_rank(*, span_s, out, base, **inputs):
-    context = _context(_inputs(**inputs), span_s=span_s)
+    loaded = _inputs(**inputs)
+    _check_span(loaded[2], span_s=span_s, grf=inputs["grf"])
+    context = _context(loaded, span_s=span_s)
     _rate_warning(context, source=inputs["grf"])
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
     files.write_json(out, stage.rank(context))
