@@ -132,8 +132,9 @@ def resolve_body_mass(*, from_force_kg, from_subject_kg, tolerance_fraction: flo
                                             ("subject", from_subject_kg))
              if v is not None and np.isfinite(v) and v > 0}
     if not valid:
-        raise InputError(None, "body mass", "a positive mass [kg] from subject.yaml or "
-                         "from quiet standing on the force plates",
+        raise InputError(None, "body mass", "a positive mass [kg] from subject.yaml (anthropometry.body_mass_kg), "
+                         "from quiet standing on the force plates, or from a landing whose force record holds "
+                         "flight on both sides of its contact (impulse-momentum)",
                          got=f"force {from_force_kg}, subject {from_subject_kg}")
     if len(valid) == 1:
         (source, mass), = valid.items()

@@ -218,8 +218,10 @@ def test_resolve_body_mass_flags_disagreement():
     assert resolve_body_mass(from_force_kg=76.0, from_subject_kg=85.0,
                              prefer="force").mass_kg == 76.0
     assert resolve_body_mass(from_force_kg=None, from_subject_kg=85.0).source == "subject"
-    with pytest.raises(InputError, match="body mass"):
+    with pytest.raises(InputError, match="body mass") as error:
         resolve_body_mass(from_force_kg=None, from_subject_kg=-1.0)
+    # every way to a mass is named, so a user whose trimmed exports leave none knows what to give
+    assert "anthropometry.body_mass_kg" in str(error.value) and "flight on both sides" in str(error.value)
 
 
 def test_summary_of_a_triangular_impact():
