@@ -4,7 +4,8 @@ import pytest
 
 from pipeline.errors import InputError
 from pipeline.bodymass import body_weight_from_quiet_standing, resolve_body_mass
-from pipeline.forces import detect_contact, force_table, landing_summary, remove_baseline, sum_plates
+from pipeline.forces import (detect_contact, force_table, landing_summary, loaded_start, remove_baseline,
+                             sum_plates)
 from pipeline.recording import ForcePlate, ForcePlates
 
 RATE_HZ = 1200.0
@@ -173,6 +174,25 @@ def test_touchdown_and_liftoff_at_known_samples(standing_first):
     assert events.liftoff_index == liftoff
 
 
+def test_a_record_that_starts_loaded_says_which_landing_is_analysed():
+    """A drop jump exported trimmed to the trial's time range starts inside the drop
+    landing: that landing's touchdown is not in the record, and the landing after the
+    jump's flight is the one found; standing first gives the same sentence. A record
+    that starts in flight says nothing."""
+    t, force, touchdown, _ = synthetic_drop(standing_first=False)
+    jump = np.concatenate([force[touchdown + 30:], np.zeros(300), force[touchdown:]])   # into the landing, flight, landing
+    time = np.arange(len(jump)) / RATE_HZ
+    events = detect_contact(jump, time_s=time)
+    assert events.touchdown_index == len(jump) - len(force) + touchdown     # the second landing
+    text = loaded_start(jump, time_s=time, contact=events)
+    assert text.startswith(f"the record starts loaded ({jump[0]:.0f} N at 0 s")
+    assert f"at {events.touchdown_s:g} s" in text
+    standing = synthetic_drop(standing_first=True)
+    assert "starts loaded (850 N" in loaded_start(standing[1], time_s=standing[0],
+                                                  contact=detect_contact(standing[1], time_s=standing[0]))
+    assert loaded_start(force, time_s=t, contact=detect_contact(force, time_s=t)) is None
+
+
 def test_no_touchdown_is_an_input_error():
     t = np.arange(1200) / RATE_HZ
     for force in (np.full(1200, 850.0), np.zeros(1200)):
@@ -198,8 +218,10 @@ def test_resolve_body_mass_flags_disagreement():
     assert resolve_body_mass(from_force_kg=76.0, from_subject_kg=85.0,
                              prefer="force").mass_kg == 76.0
     assert resolve_body_mass(from_force_kg=None, from_subject_kg=85.0).source == "subject"
-    with pytest.raises(InputError, match="body mass"):
+    with pytest.raises(InputError, match="body mass") as error:
         resolve_body_mass(from_force_kg=None, from_subject_kg=-1.0)
+    # every way to a mass is named, so a user whose trimmed exports leave none knows what to give
+    assert "anthropometry.body_mass_kg" in str(error.value) and "flight on both sides" in str(error.value)
 
 
 def test_summary_of_a_triangular_impact():
