@@ -6,7 +6,7 @@ import pytest
 import yaml
 
 from tests.support.synthetic_subject import write_subject
-from tests.support.workflow import REPO, snakemake, tree_digest
+from tests.support.workflow import REDUCED_FIT, REPO, snakemake, tree_digest
 
 
 @pytest.fixture(scope="session")
@@ -20,9 +20,7 @@ def workflow_run(tmp_path_factory):
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
     config["subjects"] = ["synthetic-01", "opencap-s5", "pain-challis-2006"]
     config["softtissue"] = {"spectrum_window_s": [0.0, 1.0]}   # the synthetic thigh rings for ~1 s
-    # the fit's wiring, not its statistics, is under test here (those: tests/test_fit*.py): fewer
-    # bootstrap replicates, Morris trajectories, rounds and evaluations keep the suite within its time
-    config["fit"] = {"bootstrap_replicates": 200, "morris_trajectories": 4, "max_rounds": 1, "max_evaluations": 12}
+    config["fit"] = dict(REDUCED_FIT)
     (work / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     raw_before = tree_digest(work / "raw")
     first = snakemake(work)

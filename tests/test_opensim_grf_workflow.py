@@ -24,7 +24,7 @@ import pytest
 import yaml
 
 from pipeline.readers import read
-from tests.support.workflow import REPO, snakemake
+from tests.support.workflow import REDUCED_FIT, REPO, snakemake
 
 SUBJECT = "opencap-grf100"
 SOURCE = REPO / "raw" / "opencap-s5"
@@ -90,6 +90,7 @@ def run(tmp_path_factory):
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
     config["subjects"] = [SUBJECT]
     config["diagnosis"] = {**config.get("diagnosis", {}), "span_s": 0.1}
+    config["fit"] = dict(REDUCED_FIT)
     (work / "config" / "config.yaml").write_text(yaml.safe_dump(config))
     return work, snakemake(work)
 

@@ -5,6 +5,9 @@ import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[2]
+# The workflow tests check the wiring, not the fit's statistics (those: tests/test_fit*.py):
+# fewer bootstrap replicates, Morris trajectories, rounds and evaluations keep the suite within its time.
+REDUCED_FIT = {"bootstrap_replicates": 200, "morris_trajectories": 4, "max_rounds": 1, "max_evaluations": 12}
 SNAKEMAKE = [sys.executable, "-m", "snakemake", "--snakefile", str(REPO / "Snakefile"), "--cores", "2"]
 
 
