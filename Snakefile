@@ -18,6 +18,7 @@ include: "workflow/rules/summary.smk"     # per-subject landing summary and plot
 include: "workflow/rules/model.smk"       # subject model with provenance, touchdown states, simulations
 include: "workflow/rules/fit.smk"         # model identification, validation, loads, sensitivity, uncertainty
 include: "workflow/rules/diagnosis.smk"   # missing physics: locate, score test, refits, verdict
+include: "workflow/rules/opensim.smk"     # hand-off to OpenSim: markers, loads, model, simulated coordinates
 include: "workflow/rules/report.smk"      # PDF validation report per subject, summary across subjects
 
 

@@ -239,6 +239,34 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--every-ms", type=float, default=10.0, help="filmstrip frame interval [ms]")
     p.add_argument("--fps", type=float, default=1000.0, help="simulated frames per second in the MP4")
     p.add_argument("--columns", type=int, default=6, help="filmstrip frames per row")
+
+    p = commands.add_parser("opensim-model", help="the subject's planar model as an OpenSim model.osim")
+    p.add_argument("--subject", required=True, help="raw/<subject>/subject.yaml (its landmarks: name the markers)")
+    p.add_argument("--params", required=True, help="the subject's model/parameters.yaml")
+    p.add_argument("--markers", nargs="*", default=[], help="trials/<trial>/markers.csv of each landing")
+    p.add_argument("--markers-meta", nargs="*", default=[], help="trials/<trial>/markers_raw.json, one per table")
+    p.add_argument("--landing", nargs="*", default=[], help="trials/<trial>/landing_kinematics.json, one per table")
+    p.add_argument("--out", required=True, help="model.osim")
+
+    p = commands.add_parser("opensim-trial", help="a landing's markers (.trc), GRF (.mot) and ExternalLoads (.xml)")
+    p.add_argument("--params", required=True, help="the subject's model/parameters.yaml (the loaded body)")
+    p.add_argument("--markers", required=True, help="trials/<trial>/markers.csv")
+    p.add_argument("--markers-meta", required=True, help="trials/<trial>/markers_raw.json")
+    p.add_argument("--landing", required=True, help="trials/<trial>/landing_kinematics.json (the sagittal frame)")
+    p.add_argument("--forces", required=True, help="trials/<trial>/forces_raw.csv")
+    p.add_argument("--forces-meta", required=True, help="trials/<trial>/forces_raw.json")
+    p.add_argument("--cop-threshold-n", type=float, default=settings.COP_THRESHOLD_N,
+                   help="COP undefined below this vertical force [N]: the load is written as zero there")
+    p.add_argument("--trc-out", required=True)
+    p.add_argument("--grf-out", required=True)
+    p.add_argument("--loads-out", required=True)
+
+    p = commands.add_parser("opensim-coordinates", help="a simulated landing as the OpenSim model's coordinates (.mot)")
+    p.add_argument("--params", required=True, help="the parameter file the simulation used")
+    p.add_argument("--simulation", required=True, help="simulation/<trial>_<variant>.csv")
+    p.add_argument("--flags", required=True, help="its sidecar JSON")
+    p.add_argument("--events", required=True, help="trials/<trial>/events.json (touchdown in the trial's clock)")
+    p.add_argument("--out", required=True)
     return parser
 
 
@@ -266,6 +294,9 @@ ADAPTERS = {
     "subject-model": "pipeline.adapters.subject_model:subject_model",
     "touchdown-state": "pipeline.adapters.subject_model:touchdown_state",
     "simulate": "pipeline.adapters.subject_model:simulate",
+    "opensim-model": "pipeline.adapters.opensim:opensim_model",
+    "opensim-trial": "pipeline.adapters.opensim:opensim_trial",
+    "opensim-coordinates": "pipeline.adapters.opensim:opensim_coordinates",
 }
 
 

@@ -75,9 +75,11 @@ def test_all_nan_marker(subject, tmp_path):
 
 def test_non_monotonic_time(subject, tmp_path):
     truth = landing_trial()
-    time_s = truth["time_s"].copy()
-    time_s[10], time_s[11] = time_s[11], time_s[10]
-    write_trc(subject / "land01.trc", time_s, truth["labels"], truth["positions_m"])
+    path = write_trc(subject / "land01.trc", truth["time_s"], truth["labels"], truth["positions_m"])
+    lines = path.read_text().splitlines()
+    first = lines.index("") + 1                                     # the first data row
+    lines[first + 10], lines[first + 11] = lines[first + 11], lines[first + 10]   # frames 11 and 12 swapped
+    path.write_text("\n".join(lines) + "\n")
     result = ingest_markers(subject, "land01", tmp_path / "out")
     assert_one_line_error(result, "land01.trc", "ime")
 

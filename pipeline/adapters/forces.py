@@ -14,8 +14,8 @@ from pipeline import plausibility
 from pipeline.errors import InputError, warn
 
 
-def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded):
-    """Sum of a trial's plates with the baseline removed, a baseline report and the meta.
+def corrected_plates(table_path, meta_path, *, cop_threshold_n, require_unloaded):
+    """A trial's plates (forces_raw) with the baseline removed, a baseline report and the meta.
 
     A quiet-standing trial may never unload the plate; without an unloaded
     stretch its plate zero is taken as recorded, and the report says so.
@@ -23,14 +23,21 @@ def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded):
     meta = files.read_json(meta_path)
     plates = tables.plates_from_table(files.read_csv(table_path), meta=meta)
     try:
-        try:
-            plates, found = plate_forces.remove_baseline(plates, cop_threshold_n=cop_threshold_n)
-            baseline = {"window_s": list(found.window_s), "automatic": found.automatic,
-                        "force_offset_n": found.force_offset_n}
-        except InputError:
-            if require_unloaded:
-                raise
-            baseline = {"window_s": None, "note": "no unloaded stretch: plate zero as recorded"}
+        plates, found = plate_forces.remove_baseline(plates, cop_threshold_n=cop_threshold_n)
+        baseline = {"window_s": list(found.window_s), "automatic": found.automatic,
+                    "force_offset_n": found.force_offset_n}
+    except InputError as error:
+        if require_unloaded:
+            raise error.with_file(meta["provenance"]["path"]) from None
+        baseline = {"window_s": None, "note": "no unloaded stretch: plate zero as recorded"}
+    return plates, baseline, meta
+
+
+def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded):
+    """Sum of a trial's plates with the baseline removed, a baseline report and the meta."""
+    plates, baseline, meta = corrected_plates(table_path, meta_path, cop_threshold_n=cop_threshold_n,
+                                              require_unloaded=require_unloaded)
+    try:
         total = plate_forces.sum_plates(plates, cop_threshold_n=cop_threshold_n)
     except InputError as error:
         raise error.with_file(meta["provenance"]["path"]) from None

@@ -3,7 +3,7 @@
 The landing is a Qualisys QTM export, as in the seed's lab (240 Hz markers,
 1200 Hz plate, Z up), written by the generator's own writer
 (pipeline.adapters.lab_files); the impact tests are OpenSim TRC markers with MOT
-forces, whose writers live here because only tests need them.
+forces, written by the package's writers (pipeline.writers).
 
 Used by the end-to-end workflow test: a landing with known angles and a known
 touchdown, and shank/thigh impact tests whose marker arrays oscillate in the bone
@@ -21,37 +21,24 @@ import yaml
 from pipeline.adapters.lab_files import write_qtm_trial
 from pipeline.kinematics import com_position
 from pipeline.recording import ForcePlate, ForcePlates, Markers, Provenance, Recording
+from pipeline.writers.mot import grf_columns, mot_text
+from pipeline.writers.trc import trc_text
 
 G = 9.81
 TIME_STAMP = "2026-01-01, 10:00:00"
 
 
 def write_trc(path, time_s, labels, positions_m):
-    """OpenSim TRC (tab-separated, mm), the header dialect OpenCap and BTK write."""
-    n, m = len(time_s), len(labels)
-    rate = 1.0 / (time_s[1] - time_s[0])
-    lines = [f"PathFileType\t4\t(X/Y/Z)\t{Path(path).name}",
-             "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\tOrigNumFrames",
-             f"{rate:.1f}\t{rate:.1f}\t{n}\t{m}\tmm\t{rate:.1f}\t1\t{n}",
-             "Frame#\tTime\t" + "\t\t\t".join(labels) + "\t\t",
-             "\t\t" + "\t".join(f"X{i + 1}\tY{i + 1}\tZ{i + 1}" for i in range(m)),
-             ""]
-    for frame in range(n):
-        values = "\t".join(f"{v:.5f}" for v in positions_m[frame].reshape(-1) * 1000.0)
-        lines.append(f"{frame + 1}\t{time_s[frame]:.6f}\t{values}")
-    Path(path).write_text("\n".join(lines) + "\n")
+    """OpenSim TRC in mm (tab-separated; pipeline.writers.trc, the header OpenSim and OpenCap write)."""
+    Path(path).write_text(trc_text(time_s, labels, positions_m, name=Path(path).name))
+    return Path(path)
 
 
 def write_forces_mot(path, time_s, force_n, cop_m):
-    """OpenSim force MOT with one plate named '1' (Y up, N, m), OpenCap's layout."""
-    columns = ["time", "1_ground_force_vx", "1_ground_force_vy", "1_ground_force_vz",
-               "1_ground_force_px", "1_ground_force_py", "1_ground_force_pz",
-               "1_ground_torque_x", "1_ground_torque_y", "1_ground_torque_z"]
-    data = np.column_stack([time_s, force_n, cop_m, np.zeros((len(time_s), 3))])
-    header = [f"name {Path(path).name}", f"datacolumns {len(columns)}", f"datarows {len(time_s)}",
-              f"range {time_s[0]:.6f} {time_s[-1]:.6f}", "endheader", "\t".join(columns)]
-    body = ["\t".join(f"{v:.8f}" for v in row) for row in data]
-    Path(path).write_text("\n".join(header + body) + "\n")
+    """OpenSim force MOT with one plate named '1' (Y up, N, m, no free moment; pipeline.writers.mot)."""
+    plate = ("1_", force_n, cop_m, np.zeros((len(time_s), 3)))
+    Path(path).write_text(mot_text(time_s, grf_columns([plate]), name=Path(path).name, in_degrees=False))
+    return Path(path)
 
 
 def qualisys_trial(time_s, labels, positions_m, force_time_s, force_on_subject_n, cop_m, *, corners_m):

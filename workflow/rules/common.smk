@@ -113,6 +113,7 @@ DOCUMENTED_OUTPUTS = [
     lambda s: model_outputs(s),     # workflow/rules/model.smk
     lambda s: fit_outputs(s),       # workflow/rules/fit.smk
     lambda s: diagnosis_outputs(s),  # workflow/rules/diagnosis.smk (once the fit stage's rule exists)
+    lambda s: opensim_outputs(s),    # workflow/rules/opensim.smk
 ]
 
 
