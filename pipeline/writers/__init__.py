@@ -10,10 +10,10 @@ module             writes
                    ExternalLoads naming, model coordinates (:func:`mot.mot_text`)
 ``opensim_xml``    OpenSim 4 XML documents: a planar model (``.osim``) and the
                    ExternalLoads that apply a ``.mot`` to a body
-``c3d``            a Recording as an in-memory C3D (ezc3d object)
-``qualisys``       Qualisys QTM TSV exports of a Recording
 =================  ==================================================================
 
-Each writer's output is read back by the matching reader in the tests, and the
-OpenSim ones by OpenSim itself (tests/test_opensim.py).
+Each writer's output is read back by the matching reader in the tests
+(tests/test_opensim_writers.py) and by OpenSim itself (tests/test_opensim.py).
+The synthetic generator's C3D and Qualisys encoders are still in
+:mod:`pipeline.synthetic` (``c3d``, ``qtm``).
 """
