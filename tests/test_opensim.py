@@ -13,6 +13,7 @@ import pytest
 from model.files import read_parameter_file
 from pipeline.export import opensim as export
 from pipeline.writers import mot, opensim_xml, trc
+from tests.support.opensim_checks import inverse_kinematics
 from tests.support.opensim_pose import SEED_PARAMS, pose_table
 
 LATERAL_M = {"R_HEEL": 0.08, "R_TOE": 0.09, "R_ANK": 0.11, "R_KNEE": 0.10, "R_HIP": 0.12, "R_SHO": 0.18}
@@ -140,30 +141,8 @@ def test_inverse_kinematics_tracks_markers_with_the_exported_model(seed, model_f
     time_s = 1.0 + table["time_from_touchdown_s"].to_numpy()
     markers = tmp_path / "land01_markers.trc"
     markers.write_text(trc.trc_text(time_s, list(RECORDED), positions, name=markers.name))
-    model = osim.Model(str(model_file))
-    for rider in seed.plan.riders:                      # soft tissue is not tracked by skin markers
-        for suffix in ("rz", "tx", "ty"):
-            model.getCoordinateSet().get(f"{rider}_{suffix}").set_locked(True)
-    model.initSystem()
-    tool = osim.InverseKinematicsTool()
-    tool.setModel(model)
-    tool.setMarkerDataFileName(str(markers))
-    tool.set_report_errors(True)
-    tool.setStartTime(time_s[0])
-    tool.setEndTime(time_s[-1])
-    tool.setResultsDir(str(tmp_path))
-    tool.setOutputMotionFileName(str(tmp_path / "ik.mot"))
-    tasks = tool.getIKTaskSet()
-    for label in RECORDED:
-        task = osim.IKMarkerTask()
-        task.setName(label)
-        task.setWeight(1.0)
-        tasks.cloneAndAppend(task)
-    assert tool.run()
-    errors = osim.TimeSeriesTable(str(tmp_path / "_ik_marker_errors.sto"))
-    rms = errors.getDependentColumn("marker_error_RMS").to_numpy()
+    rms, ik = inverse_kinematics(model_file, markers, tmp_path, labels=list(RECORDED), riders=seed.plan.riders)
     assert np.max(rms) < 1e-4                           # 0.1 mm: the pose is exactly reachable
-    ik = osim.TimeSeriesTable(str(tmp_path / "ik.mot"))
     knee = ik.getDependentColumn("knee_angle").to_numpy()
     expected = np.degrees(export.coordinates(seed, table)["knee_angle"])
     assert knee == pytest.approx(expected, abs=0.05)    # degrees
