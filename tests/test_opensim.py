@@ -13,7 +13,7 @@ import pytest
 from model.files import read_parameter_file
 from pipeline.export import opensim as export
 from pipeline.writers import mot, opensim_xml, trc
-from tests.support.opensim_checks import inverse_kinematics
+from tests.support.opensim_checks import inverse_kinematics, replay_error_m
 from tests.support.opensim_pose import SEED_PARAMS, pose_table
 
 LATERAL_M = {"R_HEEL": 0.08, "R_TOE": 0.09, "R_ANK": 0.11, "R_KNEE": 0.10, "R_HIP": 0.12, "R_SHO": 0.18}
@@ -58,29 +58,37 @@ def test_model_builds_with_the_subjects_bodies(seed, model):
     assert model.getGravity().get(1) == pytest.approx(-seed.gravity_m_per_s2)
 
 
-def test_replayed_coordinates_put_the_landmarks_where_the_simulation_had_them(seed, model):
+def test_replayed_coordinates_put_the_landmarks_where_the_simulation_had_them(seed, model, tmp_path):
     """The issue's 1 mm; forward kinematics of the same pose agrees to round-off."""
     model, state = model
     truth, table = pose_table(seed)
     columns = export.coordinates(seed, table)
     coordinates = model.getCoordinateSet()
-    markers = model.getMarkerSet()
-    worst = 0.0
     for row in (0, len(table) // 2, len(table) - 1):
         for name, values in columns.items():
             coordinates.get(name).setValue(state, float(values[row]), False)
         model.assemble(state)
         model.realizePosition(state)
         for landmark, xy in truth["landmarks"].items():
-            where = markers.get(landmark).getLocationInGround(state)
-            worst = max(worst, math.hypot(where.get(0) - xy[row, 0], where.get(1) - xy[row, 1]))
-            assert where.get(2) == pytest.approx(0.0, abs=1e-12)
+            where = model.getMarkerSet().get(landmark).getLocationInGround(state)
+            assert (where.get(0), where.get(1), where.get(2)) == pytest.approx((*xy[row], 0.0), abs=1e-9), landmark
         for body in seed.plan.bodies:
             com = model.getBodySet().get(body).findStationLocationInGround(
                 state, model.getBodySet().get(body).getMassCenter())
             assert (com.get(0), com.get(1)) == pytest.approx(
                 (table[f"com_{body}_x_m"][row], table[f"com_{body}_y_m"][row]), abs=1e-9), body
-    assert worst < 1e-9
+
+
+def test_replaying_the_coordinates_file(seed, model_file, tmp_path):
+    """The same through the file as OpenSim reads it: degrees, 8 decimals (a 1e-8 degree
+    rounding moves a point 1 m away by 2e-10 m)."""
+    truth, table = pose_table(seed)
+    path = tmp_path / "land01_wobbling_coordinates.mot"
+    path.write_text(mot.mot_text(1.0 + table["time_from_touchdown_s"].to_numpy(),
+                                 export.in_file_units(export.coordinates(seed, table)), name=path.name,
+                                 in_degrees=True))
+    error = replay_error_m(model_file, path, table, landmarks=list(truth["landmarks"]), rows=range(0, 40, 13))
+    assert error < 1e-7
 
 
 def test_opensim_reads_the_grf_mot_and_its_external_loads(seed, model_file, tmp_path):

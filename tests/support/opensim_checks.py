@@ -37,3 +37,68 @@ def inverse_kinematics(model_file, markers_file, out_folder, *, labels, riders, 
     errors = osim.TimeSeriesTable(str(out_folder / "_ik_marker_errors.sto"))
     return np.asarray(errors.getDependentColumn("marker_error_RMS").to_numpy()), \
         osim.TimeSeriesTable(str(out_folder / "ik.mot"))
+
+
+def replay_error_m(model_file, coordinates_file, table, *, landmarks, rows) -> float:
+    """The largest distance [m] between a model marker, with the model posed by the
+    coordinates file as OpenSim reads it (degrees for rotations, metres for translations),
+    and the simulation table's own ``<landmark>_x_m``, ``_y_m`` at ``rows``."""
+    model = osim.Model(str(model_file))
+    state = model.initSystem()
+    motion = osim.TimeSeriesTable(str(coordinates_file))
+    in_degrees = motion.getTableMetaDataAsString("inDegrees") == "yes"
+    coordinates = model.getCoordinateSet()
+    worst = 0.0
+    for row in rows:
+        for name in motion.getColumnLabels():
+            coordinate = coordinates.get(name)
+            value = motion.getDependentColumn(name)[row]
+            if in_degrees and coordinate.getMotionType() == osim.Coordinate.Rotational:
+                value = np.radians(value)
+            coordinate.setValue(state, float(value), False)
+        model.assemble(state)
+        model.realizePosition(state)
+        for landmark in landmarks:
+            where = model.getMarkerSet().get(landmark).getLocationInGround(state)
+            worst = max(worst, float(np.hypot(where.get(0) - table[f"{landmark}_x_m"].iloc[row],
+                                              where.get(1) - table[f"{landmark}_y_m"].iloc[row])))
+    return worst
+
+
+def check_export(subject_folder, out_folder) -> dict:
+    """OpenSim's checks of one subject's processed/<s>/opensim/: the model's total mass and
+    body count, per landing the RMS marker error of inverse kinematics over all frames [m]
+    and the bodies its ExternalLoads load, per simulation the replay error [m]."""
+    import pandas as pd
+
+    from model.files import read_parameter_file
+    from pipeline.export.opensim import model_landmarks
+
+    subject_folder, out_folder = Path(subject_folder), Path(out_folder)
+    folder = subject_folder / "opensim"
+    params = read_parameter_file(subject_folder / "model" / "parameters.yaml")
+    model = osim.Model(str(folder / "model.osim"))
+    state = model.initSystem()
+    names = {model.getMarkerSet().get(i).getName() for i in range(model.getMarkerSet().getSize())}
+    out = {"mass_kg": model.getTotalMass(state), "bodies": model.getBodySet().getSize(), "ik_rms_m": {},
+           "ik_worst_frame_m": {}, "loads_on": {}, "replay_error_m": {}}
+    for trc_file in sorted(folder.glob("*_markers.trc")):
+        trial = trc_file.name[: -len("_markers.trc")]
+        labels = [label for label in osim.TimeSeriesTableVec3(str(trc_file)).getColumnLabels() if label in names]
+        (out_folder / trial).mkdir(parents=True, exist_ok=True)
+        rms, _ = inverse_kinematics(folder / "model.osim", trc_file, out_folder / trial, labels=labels,
+                                    riders=params.plan.riders)
+        out["ik_rms_m"][trial] = float(np.sqrt(np.mean(rms ** 2)))
+        out["ik_worst_frame_m"][trial] = float(np.max(rms))
+        loads = osim.ExternalLoads(str(folder / f"{trial}_external_loads.xml"), True)
+        out["loads_on"][trial] = sorted({loads.get(i).get_applied_to_body() for i in range(loads.getSize())})
+        loaded = osim.Model(str(folder / "model.osim"))
+        loaded.addModelComponent(loads)
+        loaded.initSystem()                            # the loads find their .mot and the foot
+    landmarks = list(model_landmarks(params.plan))
+    for motion in sorted(folder.glob("*_coordinates.mot")):
+        table = pd.read_csv(subject_folder / "simulation" / (motion.name[: -len("_coordinates.mot")] + ".csv"))
+        rows = range(0, osim.TimeSeriesTable(str(motion)).getNumRows(), 25)
+        out["replay_error_m"][motion.name] = replay_error_m(folder / "model.osim", motion, table,
+                                                            landmarks=landmarks, rows=rows)
+    return out
