@@ -249,6 +249,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--out", required=True, help="model.osim")
 
     p = commands.add_parser("opensim-trial", help="a landing's markers (.trc), GRF (.mot) and ExternalLoads (.xml)")
+    p.add_argument("--subject", required=True, help="raw/<subject>/subject.yaml (its landmarks: lumped markers)")
     p.add_argument("--params", required=True, help="the subject's model/parameters.yaml (the loaded body)")
     p.add_argument("--markers", required=True, help="trials/<trial>/markers.csv")
     p.add_argument("--markers-meta", required=True, help="trials/<trial>/markers_raw.json")

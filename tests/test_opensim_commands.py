@@ -93,7 +93,7 @@ def test_coordinates_of_a_table_without_the_bodies(simulation, tmp_path):
 def test_trial_without_the_sagittal_frame(tmp_path):
     (tmp_path / "landing_kinematics.json").write_text(json.dumps({"touchdown_s": 1.0}))
     missing = tmp_path / "not-read"
-    result = run_command_line("opensim-trial", "--params", SEED_PARAMS, "--markers", missing, "--markers-meta", missing,
+    result = run_command_line("opensim-trial", "--subject", S01, "--params", SEED_PARAMS, "--markers", missing, "--markers-meta", missing,
                  "--landing", tmp_path / "landing_kinematics.json", "--forces", missing, "--forces-meta", missing,
                  "--trc-out", tmp_path / "out" / "a.trc", "--grf-out", tmp_path / "out" / "a.mot",
                  "--loads-out", tmp_path / "out" / "a.xml")

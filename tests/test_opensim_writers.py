@@ -14,7 +14,7 @@ from pipeline.errors import InputError
 from pipeline.export import opensim as export
 from pipeline.readers.mot import read_mot
 from pipeline.readers.trc import read_trc
-from pipeline.recording import ForcePlate
+from pipeline.recording import ForcePlate, Markers
 from pipeline.writers import mot, opensim_xml, trc
 from tests.support.opensim_pose import SEED_PARAMS, pose_table
 
@@ -171,6 +171,21 @@ def test_model_description_of_the_seed():
     mass_center = np.array(bodies["foot"].mass_center_m[:2])
     np.testing.assert_allclose(np.array(markers["R_TOE"].location_m[:2]) - mass_center,
                                [-foot.points["metatarsal_heads"][0], 0.0], atol=1e-15)
+
+
+def test_a_landmark_lumped_from_left_and_right_is_their_mean():
+    """The planar model has one leg: a landmark recorded as the mean of two markers is one
+    marker <landmark>_mean at that mean; a landmark of one marker keeps its label."""
+    spec = {"knee": ["r_knee", "L_knee"], "heel": "RHEE"}
+    assert export.landmark_markers(spec) == {"knee_mean": ("knee", ["r_knee", "L_knee"]), "RHEE": ("heel", ["RHEE"])}
+    positions = RNG.normal(0.0, 1.0, (6, 3, 3))
+    positions[2, 1] = np.nan
+    markers = Markers(time_s=np.arange(6) / 100.0, positions_m=positions, labels=("r_knee", "L_knee", "RHEE"))
+    labels, out = export.with_landmark_markers(markers, spec)
+    assert labels == ["r_knee", "L_knee", "RHEE", "knee_mean"]
+    np.testing.assert_array_equal(out[:, :3], positions)
+    np.testing.assert_allclose(out[:, 3], (positions[:, 0] + positions[:, 1]) / 2)
+    assert np.isnan(out[2, 3]).all()                    # missing on one side: no mean
 
 
 @pytest.mark.parametrize("make, field", [

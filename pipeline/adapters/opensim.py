@@ -45,15 +45,6 @@ def _markers(table_path, meta_path):
     return tables.markers_from_table(table, labels=labels)
 
 
-def _landmark_labels(document) -> dict:
-    """{recorded label: landmark} from subject.yaml ``landmarks:`` (a label or a list)."""
-    out = {}
-    for landmark, labels in document.get("landmarks", {}).items():
-        for label in [labels] if isinstance(labels, str) else labels:
-            out[label] = landmark
-    return out
-
-
 def opensim_model(*, subject, params, markers, markers_meta, landing, out):
     """model.osim from the parameter file; each recorded landmark marker at its
     landmark, its lateral position the mean over the landings ``markers``
@@ -62,15 +53,16 @@ def opensim_model(*, subject, params, markers, markers_meta, landing, out):
         raise InputError(subject, "trials", "one markers.csv, markers_raw.json and landing_kinematics.json per landing",
                          f"{len(markers)}, {len(markers_meta)} and {len(landing)} files")
     model_params = _parameters(params)
-    labels = _landmark_labels(load_subject(subject))
-    lateral = {label: [] for label in labels}
+    landmarks = load_subject(subject).get("landmarks", {})
+    named = export.landmark_markers(landmarks)
+    lateral = {name: [] for name in named}
     for table_path, meta_path, landing_path in zip(markers, markers_meta, landing):
-        recorded = _markers(table_path, meta_path)
-        z = export.to_opensim(recorded.positions_m, _rotation(landing_path))[..., 2]
-        for index, label in enumerate(recorded.labels):
+        labels, positions = export.with_landmark_markers(_markers(table_path, meta_path), landmarks)
+        z = export.to_opensim(positions, _rotation(landing_path))[..., 2]
+        for index, label in enumerate(labels):
             if label in lateral:
                 lateral[label].extend(z[np.isfinite(z[:, index]), index])
-    recorded_markers = {label: (labels[label], float(np.mean(values))) for label, values in lateral.items() if values}
+    recorded_markers = {name: (named[name][0], float(np.mean(values))) for name, values in lateral.items() if values}
     try:
         description = export.planar_model(model_params, recorded_markers=recorded_markers)
     except InputError as error:
@@ -82,13 +74,14 @@ def opensim_model(*, subject, params, markers, markers_meta, landing, out):
     files.write_text(out, text)
 
 
-def opensim_trial(*, params, markers, markers_meta, landing, forces, forces_meta, cop_threshold_n,
+def opensim_trial(*, subject, params, markers, markers_meta, landing, forces, forces_meta, cop_threshold_n,
                   trc_out, grf_out, loads_out):
-    """One landing's TRC (filtered markers), GRF .mot (per plate) and ExternalLoads."""
+    """One landing's TRC (filtered markers, and the mean of each landmark lumped from
+    several), GRF .mot (per plate) and ExternalLoads."""
     rotation = _rotation(landing)
     recorded = _markers(markers, markers_meta)
-    files_to_write = [(trc_out, trc.trc_text(recorded.time_s, recorded.labels,
-                                             export.to_opensim(recorded.positions_m, rotation),
+    labels, positions = export.with_landmark_markers(recorded, load_subject(subject).get("landmarks", {}))
+    files_to_write = [(trc_out, trc.trc_text(recorded.time_s, labels, export.to_opensim(positions, rotation),
                                              name=Path(trc_out).name, units="mm"))]
     plates, _, _ = corrected_plates(forces, forces_meta, cop_threshold_n=cop_threshold_n, require_unloaded=False)
     gated = [plate_forces.gate_cop(p, vertical_axis=plates.vertical_axis, cop_threshold_n=cop_threshold_n)

@@ -33,7 +33,9 @@ flexion negative, ankle dorsiflexion positive, OpenSim's signs.
 **Markers.** One marker per landmark of the model (each joint centre, on its
 distal body, and each named point), named as in the simulation tables; and
 each recorded landmark marker (``landmarks:`` of subject.yaml), named as
-recorded, at its landmark's place: the recorded ``toe`` landmark is the model's
+recorded, or ``<landmark>_mean`` for a landmark that is the mean of several
+recorded markers (left and right lumped; the .trc carries that mean too), at
+its landmark's place: the recorded ``toe`` landmark is the model's
 forefoot contact (``metatarsal_heads``, pipeline/subject_model/geometry.py),
 every other one the model point of its own name. Its lateral (Z) position is
 where the lab recorded it, its mean over the landings, which a planar model
@@ -59,6 +61,30 @@ NEUTRAL_ANGLE_RAD = {"foot": -math.pi / 2}        # by segment; every other body
 HANGING_RAD = math.pi
 COORDINATE_NAMES = {"hip": "hip_flexion", "knee": "knee_angle", "ankle": "ankle_angle"}   # OpenSim gait models
 RECORDED_POINT = {"toe": "metatarsal_heads"}      # recorded landmark -> the model point it is
+
+
+def landmark_markers(landmarks: Mapping, /) -> dict:
+    """{marker: (landmark, labels)} of subject.yaml's ``landmarks:`` ({landmark: a label or
+    a list}): a landmark of one recorded marker is that marker, named as recorded; a landmark
+    that is the mean of several (both legs lumped into the planar model's one) is a marker
+    ``<landmark>_mean`` at that mean, the point the model tracks."""
+    out = {}
+    for landmark, labels in landmarks.items():
+        labels = [labels] if isinstance(labels, str) else list(labels)
+        out[labels[0] if len(labels) == 1 else f"{landmark}_mean"] = (landmark, labels)
+    return out
+
+
+def with_landmark_markers(markers, landmarks: Mapping, /):
+    """(labels, positions_m (n, m, 3)): the recorded markers followed by each
+    ``<landmark>_mean`` of :func:`landmark_markers` whose labels were all recorded
+    (NaN where one of them is missing)."""
+    labels, columns = list(markers.labels), [markers.positions_m]
+    for name, (_, members) in landmark_markers(landmarks).items():
+        if len(members) > 1 and all(label in markers.labels for label in members):
+            labels.append(name)
+            columns.append(np.mean([markers.position(label) for label in members], axis=0)[:, None, :])
+    return labels, np.concatenate(columns, axis=1)
 
 
 def opensim_rotation(sagittal_frame: Mapping, /) -> np.ndarray:

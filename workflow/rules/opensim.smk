@@ -39,6 +39,7 @@ rule opensim_model:
 
 rule opensim_trial:
     input:
+        subject=subject_yaml,
         params=loaded_body_params,
         markers=OUT / "{subject}/trials/{trial}/markers.csv",
         meta=OUT / "{subject}/trials/{trial}/markers_raw.json",
@@ -54,7 +55,7 @@ rule opensim_trial:
     log:
         OUT / "{subject}/logs/opensim/{trial}.log",
     shell:
-        "{PY} opensim-trial --params {input.params} --markers {input.markers} --markers-meta {input.meta}"
+        "{PY} opensim-trial --subject {input.subject} --params {input.params} --markers {input.markers} --markers-meta {input.meta}"
         " --landing {input.landing} --forces {input.forces} --forces-meta {input.forces_meta}"
         " --cop-threshold-n {params.cop_threshold_n}"
         " --trc-out {output.trc} --grf-out {output.grf} --loads-out {output.loads}"
