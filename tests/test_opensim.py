@@ -4,7 +4,6 @@ with the parameter file's masses and inertia, replaying the exported coordinates
 the model's landmarks where forward kinematics of the pose put them, OpenSim's own
 adapters read the .trc and .mot, the ExternalLoads names the foot and the .mot's
 columns, and OpenSim's inverse kinematics tracks markers with the exported model."""
-import math
 
 import numpy as np
 import opensim as osim
@@ -58,7 +57,7 @@ def test_model_builds_with_the_subjects_bodies(seed, model):
     assert model.getGravity().get(1) == pytest.approx(-seed.gravity_m_per_s2)
 
 
-def test_replayed_coordinates_put_the_landmarks_where_the_simulation_had_them(seed, model, tmp_path):
+def test_replayed_coordinates_put_the_landmarks_where_the_simulation_had_them(seed, model):
     """The issue's 1 mm; forward kinematics of the same pose agrees to round-off."""
     model, state = model
     truth, table = pose_table(seed)
