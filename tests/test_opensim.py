@@ -4,7 +4,6 @@ with the parameter file's masses and inertia, replaying the exported coordinates
 the model's landmarks where forward kinematics of the pose put them, OpenSim's own
 adapters read the .trc and .mot, the ExternalLoads names the foot and the .mot's
 columns, and OpenSim's inverse kinematics tracks markers with the exported model."""
-
 import numpy as np
 import opensim as osim
 import pytest
