@@ -95,6 +95,7 @@ class Assembly:
         # joint between chain bodies k and k + 1 (the joint reactions come in this order)
         self.joint_names = tuple(plan.bodies[name].joint for name in self.chain_names[:-1])
         self.chain_vectors = self._chain_vectors()
+        self._vectors = self.chain_vectors.tolist()
         self.q0, self.qd0 = self._initial_state()
         self._initial_coms = self.chain_positions(self.q0)
 
@@ -136,18 +137,18 @@ class Assembly:
 
     def chain_positions(self, q) -> np.ndarray:
         """COM positions of the chain bodies for coordinates q [m] (n_chain, 2)."""
-        out = np.zeros((self.n_chain, 2))
-        trig = [(math.sin(q[2 + j]), math.cos(q[2 + j])) for j in range(self.n_chain)]
-        vectors = self.chain_vectors.tolist()
-        for i in range(self.n_chain):
-            x, y = float(q[0]), float(q[1])
-            for j in range(i + 1):
-                along, transverse = vectors[i][j]
-                s, c = trig[j]
-                x += along * s + transverse * c          # along*e + transverse*n
-                y += along * c - transverse * s
-            out[i] = (x, y)
-        return out
+        return np.array([self._chain_com(q, i) for i in range(self.n_chain)]).reshape(self.n_chain, 2)
+
+    def _chain_com(self, q, index: int) -> tuple[float, float]:
+        """COM x, y of chain body ``index`` for coordinates q [m] (scalar arithmetic: the touchdown
+        state asks for a handful of points, where small numpy arrays cost more than the sums)."""
+        x, y = float(q[0]), float(q[1])
+        for j in range(index + 1):
+            along, transverse = self._vectors[index][j]
+            s, c = math.sin(q[2 + j]), math.cos(q[2 + j])
+            x += along * s + transverse * c          # along*e + transverse*n
+            y += along * c - transverse * s
+        return x, y
 
     def _resting_point(self, body: str, along_m: float, transverse_m: float) -> tuple:
         """A point of a parameter-set body as a point of a chain body, with every free
@@ -160,17 +161,21 @@ class Assembly:
 
     def _lab_point(self, q, index: int, along_m: float, transverse_m: float) -> np.ndarray:
         theta = q[2 + index]
-        return self.chain_positions(q)[index] + along_m * unit_axis(theta) + transverse_m * unit_transverse(theta)
+        s, c = math.sin(theta), math.cos(theta)
+        x, y = self._chain_com(q, index)
+        return np.array([x + along_m * s + transverse_m * c, y + along_m * c - transverse_m * s])
 
     def _chain_point_velocity(self, q, qd, index: int, along_m: float, transverse_m: float) -> np.ndarray:
         """Lab velocity of a point of chain body ``index`` (in its frame) for rates qd [m/s]."""
-        velocity = np.array([qd[0], qd[1]], dtype=float)
-        arms = [tuple(self.chain_vectors[index, j]) for j in range(index)] + [
-            (self.chain_vectors[index, index, 0] + along_m, self.chain_vectors[index, index, 1] + transverse_m)]
+        vx, vy = float(qd[0]), float(qd[1])
+        arms = [tuple(self._vectors[index][j]) for j in range(index)] + [
+            (self._vectors[index][index][0] + along_m, self._vectors[index][index][1] + transverse_m)]
         for j, (along, transverse) in enumerate(arms):
-            # d(along e + transverse n)/d theta = along n - transverse e
-            velocity += qd[2 + j] * (along * unit_transverse(q[2 + j]) - transverse * unit_axis(q[2 + j]))
-        return velocity
+            # d(along e + transverse n)/d theta = along n - transverse e, e = (sin, cos), n = (cos, -sin)
+            s, c = math.sin(q[2 + j]), math.cos(q[2 + j])
+            vx += qd[2 + j] * (along * c - transverse * s)
+            vy += qd[2 + j] * (along * -s - transverse * c)
+        return np.array([vx, vy])
 
     def _initial_state(self):
         p = self.params
