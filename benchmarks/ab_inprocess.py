@@ -9,9 +9,10 @@ ratio new / base. On a machine shared with other users the ratio is what to
 read; the absolute times move with their load.
 
 Timed per round: ``pack`` of every set of a batch (Python), one 100 ms seed
-landing (``simulate``, median of ``--landings``), ``simulate_batch`` of
+landing (``simulate``, median of ``--landings``, wall and CPU time of the
+thread: under other users' load the CPU time is the steadier figure), ``simulate_batch`` of
 ``--batch-size`` varied sets (benchmarks/simulation_speed.py's) on one and on
-two threads, and ``updated`` + ``simulate_batch`` for the 18 sets of a
+two threads (wall throughput and CPU time per set), and ``updated`` + ``simulate_batch`` for the 18 sets of a
 17-parameter forward-difference Jacobian (what a fit pays per iteration).
 
 ``--check`` compares the outputs instead: for the seed's three variants and
@@ -42,6 +43,7 @@ ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 
 from benchmarks.simulation_speed import SEED, VARIED  # noqa: E402
+from benchmarks.step_control import column_change, peak_change  # noqa: E402
 
 _IMPORT = re.compile(r"(\bfrom model)(\.|\s+import\b)|(\bimport model)(\.)|([\"'])model\.")
 
@@ -101,16 +103,19 @@ def time_round(version: Version, sets, jac_points, landings: int) -> dict:
     for p in sets:
         version.pack(p)
     out["pack_ms_per_set"] = 1e3 * (time.perf_counter() - t0) / len(sets)
-    single = []
+    single, single_cpu = [], []
     for _ in range(landings):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.thread_time()
         version.simulate(version.seed)
         single.append(time.perf_counter() - t0)
+        single_cpu.append(time.thread_time() - c0)
     out["landing_ms"] = 1e3 * statistics.median(single)
+    out["landing_cpu_ms"] = 1e3 * statistics.median(single_cpu)
     for threads in (1, 2):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), time.process_time()
         version.simulate_batch(sets, threads=threads)
         out[f"batch_{threads}_thread_per_s"] = len(sets) / (time.perf_counter() - t0)
+        out[f"batch_{threads}_thread_cpu_ms_per_set"] = 1e3 * (time.process_time() - c0) / len(sets)
     t0 = time.perf_counter()
     candidates = [version.updated(version.seed, values=v) for v in jac_points]
     version.simulate_batch(candidates, threads=2)
@@ -141,20 +146,12 @@ def speed(versions, args) -> dict:
 
 def compare_tables(a, b) -> dict:
     """Changes of b against a: peak GRF, worst column (relative to its peak), energy balance."""
-    worst, where = 0.0, ""
-    for column in a.columns:
-        reference = a[column].to_numpy()
-        peak = np.nanmax(np.abs(reference))
-        if not peak > 1e-9:
-            continue
-        change = float(np.nanmax(np.abs(b[column].to_numpy() - reference)) / peak)
-        if change > worst:
-            worst, where = change, column
+    worst, where = column_change(b, a)
     energy_columns = [c for c in a.columns if c.startswith("energy_") and c != "energy_dissipated_j"]
     balance_a = a[energy_columns].sum(axis=1) + a.energy_dissipated_j
     balance_b = b[energy_columns].sum(axis=1) + b.energy_dissipated_j
     dissipated = max(float(np.abs(a.energy_dissipated_j).max()), 1e-12)
-    return {"peak_grf": abs(float(b.grf_y_n.max() / a.grf_y_n.max()) - 1.0), "column": worst, "where": where,
+    return {"peak_grf": peak_change(b, a), "column": worst, "where": where,
             "energy_balance": float(np.abs((balance_b - balance_b.iloc[0]) - (balance_a - balance_a.iloc[0])).max())
             / dissipated}
 

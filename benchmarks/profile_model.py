@@ -18,8 +18,12 @@ One fit (the staged fit of benchmarks/fit_speed.py's inputs, under cProfile):
 the cumulative time of the engine's batched simulation, of ``updated``
 (parameter packing by address), of the residuals and of scipy's own work.
 
-The machine is shared: every figure is a median of interleaved repeats, and
-the fractions (not the absolute times) are what to read.
+The machine is shared: the one-landing and one-thread figures are CPU time of
+the timing thread (``time.thread_time``), which the other users' load does not
+inflate the way it inflates wall time (at a load average of 5-7 on the 2
+cores the wall-clock split put two thirds of a landing in the integrator's own
+work; in CPU time the right-hand side is nearly all of it). The two-thread
+kernel and the thread speed-up are wall time, medians of interleaved repeats.
 
     .venv/bin/python benchmarks/profile_model.py [--repeats 30] [--batch-size 200] [--no-fit]
 
@@ -78,21 +82,22 @@ def landing_profile(params, repeats: int) -> dict:
     rhs_calls = 6 * steps + 1      # six new stages per step (FSAL) and the first slope; settle re-evaluations not counted
     _rhs_loop(packed.arrays, t_out, y_out, 10)
     parts = {"pack": [], "integrate": [], "rhs_alone": [], "observe": [], "flags": [], "table": []}
+    clock = time.thread_time
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = clock()
         packed = pack(params)
-        t1 = time.perf_counter()
+        t1 = clock()
         y_out, status, steps, output_max = integrate(packed.arrays, packed.y0, t_out, *args)
-        t2 = time.perf_counter()
+        t2 = clock()
         _rhs_loop(packed.arrays, t_out, y_out, rhs_calls)
-        t3 = time.perf_counter()
+        t3 = clock()
         observed = observe(packed.arrays, t_out, y_out)
-        t4 = time.perf_counter()
+        t4 = clock()
         result = SimulationResult(packed, params, "wobbling", t_out, y_out, int(status), int(steps), output_max,
                                   observed=observed)
-        t5 = time.perf_counter()
+        t5 = clock()
         result.table
-        t6 = time.perf_counter()
+        t6 = clock()
         for key, value in zip(parts, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, t5 - t4, t6 - t5)):
             parts[key].append(value)
     ms = {key: _median_ms(values) for key, values in parts.items()}
@@ -121,27 +126,32 @@ def batch_profile(params, size: int, repeats: int) -> dict:
     stacked = tuple(np.stack([item.arrays[k] for item in packed]) for k in range(len(packed[0].arrays)))
     y0s = np.stack([item.y0 for item in packed])
     kernel(tuple(a[:2] for a in stacked), y0s[:2], 1)
-    parts = {"pack": [], "stack": [], "kernel_1_thread": [], "kernel_2_threads": [], "results": []}
+    parts = {"pack_cpu": [], "stack_cpu": [], "kernel_1_thread_cpu": [], "kernel_1_thread_wall": [],
+             "kernel_2_threads_wall": [], "results_cpu": []}
+    clock, wall = time.thread_time, time.perf_counter
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0 = clock()
         packed = [pack(p) for p in sets]
-        t1 = time.perf_counter()
+        t1 = clock()
         stacked = tuple(np.stack([item.arrays[k] for item in packed]) for k in range(len(packed[0].arrays)))
         y0s = np.stack([item.y0 for item in packed])
-        t2 = time.perf_counter()
+        t2 = clock()
+        w2 = wall()
         kernel(stacked, y0s, 1)
-        t3 = time.perf_counter()
+        t3 = clock()
+        w3 = wall()
         y_out, status, steps, observed, output_max = kernel(stacked, y0s, 2)[0]
-        t4 = time.perf_counter()
+        w4 = wall()
+        t4 = clock()
         n = y_out.shape[0]
         [SimulationResult(packed[j], sets[j], "wobbling", t_out, y_out[j], int(status[j]), int(steps[j]),
                           output_max[j], observed=tuple(a[j] for a in observed)) for j in range(n)]
-        t5 = time.perf_counter()
-        for key, value in zip(parts, (t1 - t0, t2 - t1, t3 - t2, t4 - t3, (t5 - t4) * size / n)):
+        t5 = clock()
+        for key, value in zip(parts, (t1 - t0, t2 - t1, t3 - t2, w3 - w2, w4 - w3, (t5 - t4) * size / n)):
             parts[key].append(value)
     per_set = {f"{key}_ms_per_set": round(_median_ms(values) / size, 4) for key, values in parts.items()}
-    per_set["thread_speedup"] = round(statistics.median(a / b for a, b in zip(parts["kernel_1_thread"],
-                                                                               parts["kernel_2_threads"])), 3)
+    per_set["thread_speedup"] = round(statistics.median(a / b for a, b in zip(parts["kernel_1_thread_wall"],
+                                                                               parts["kernel_2_threads_wall"])), 3)
     per_set["batch_size"] = size
     return per_set
 
