@@ -17,7 +17,10 @@ from Newton-Euler on the solved accelerations (``joint_reactions``).
 ``model`` is the tuple built by model.packed.pack (``PackedModel.arrays``):
 (chain_mass, chain_inertia, chain_vec, free_mass, free_inertia, kinds, params,
 state_start, state_count, out_start, out_count, locked).
-``work`` is the tuple from ``make_workspace``: preallocated scratch arrays.
+``work`` is the tuple from ``make_workspace``: preallocated scratch arrays;
+its first, the body positions handed to the components, carries each body's
+sin and cos of its angle beside x, y and the angle (kernel_tools), computed
+once per call instead of in every component that needs a body frame.
 """
 from __future__ import annotations
 
@@ -38,7 +41,7 @@ def make_workspace(model):
     n_out = 0
     for k in range(ncomp):
         n_out = max(n_out, model[9][k] + model[10][k])
-    return (np.zeros((nb, 3)), np.zeros((nb, 3)), np.zeros((nc, 2)), np.zeros((nc, 2, nqc)),
+    return (np.zeros((nb, 5)), np.zeros((nb, 3)), np.zeros((nc, 2)), np.zeros((nc, 2, nqc)),
             np.zeros((nb, 3)), np.zeros((nqc, nqc)), np.zeros(nqc), np.zeros(max(n_out, 1)),
             np.zeros(ncomp), np.zeros(2 * nc))
 
@@ -72,6 +75,7 @@ def _kinematics(q, qd, chain_vec, nc, nf, pos, vel, bias, jac, trig):
             jac[i, 0, 2 + j] += wx
             jac[i, 1, 2 + j] += wy
         pos[i, 0], pos[i, 1], pos[i, 2] = px, py, q[2 + i]
+        pos[i, 3], pos[i, 4] = trig[2 * i], trig[2 * i + 1]
         vel[i, 0], vel[i, 1], vel[i, 2] = vx, vy, qd[2 + i]
         bias[i, 0], bias[i, 1] = ax, ay
     for k in range(nf):
@@ -79,6 +83,8 @@ def _kinematics(q, qd, chain_vec, nc, nf, pos, vel, bias, jac, trig):
         for a in range(3):
             pos[nc + k, a] = q[start + a]
             vel[nc + k, a] = qd[start + a]
+        pos[nc + k, 3] = math.sin(q[start + 2])
+        pos[nc + k, 4] = math.cos(q[start + 2])
 
 
 @njit(cache=True, inline="always")

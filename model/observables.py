@@ -36,7 +36,7 @@ def observe(model, t_out, y_out):
             continue
         derivatives(t_out[s], y, model, work, dy)
         top = joint_reactions(model, work, dy[nq:nq + 2 + nc], joint)
-        positions[s] = work[0]
+        positions[s] = work[0][:, :3]
         velocities[s] = work[1]
         outputs[s] = work[7]
         energies[s] = work[8]

@@ -6,10 +6,11 @@ import numpy as np
 import pytest
 
 from model.components import contact, soft_tissue_coupling, torque_generator
+from model.components.kernel_tools import body_states
 
 
 def one_body(x=0.0, y=0.0, angle=0.0, vx=0.0, vy=0.0, omega=0.0):
-    return np.array([[x, y, angle]]), np.array([[vx, vy, omega]])
+    return body_states([[x, y, angle]]), np.array([[vx, vy, omega]])
 
 
 def run_contact(y, vy, vx=0.0, anchor=0.0, a=1e9, b=2.5, c=1e5, d=1.0, mu=0.5, kt=1e5, ct=100.0):
@@ -49,7 +50,7 @@ def test_friction_spring_damper_and_coulomb_limit():
 
 
 def test_torque_generator_law():
-    pos = np.array([[0.0, 0.0, 0.3], [0.0, 0.0, 0.5]])      # proximal, distal
+    pos = body_states([[0.0, 0.0, 0.3], [0.0, 0.0, 0.5]])      # proximal, distal
     vel = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 3.0]])
     k, c, tau0, reference = 400.0, 2.0, 15.0, 0.1
     p = np.array([0.0, 1.0, k, c, tau0, reference, 0.0, 0.0, 1.0])     # no activation ramp
@@ -75,7 +76,7 @@ def test_coupling_force_in_the_bone_frame_and_zero_net_moment(rest):
 
     def forces(shift, tilt):
         soft = bone + rest[0] * e + rest[1] * n + shift
-        pos = np.array([[*bone, angle], [*soft, angle + tilt]])
+        pos = body_states([[*bone, angle], [*soft, angle + tilt]])
         wrench = np.zeros((2, 3))
         energy, _ = soft_tissue_coupling.kernel(p, 0.0, pos, np.zeros((2, 3)), np.zeros(0), wrench, np.zeros(0),
                                                 np.zeros(0))
@@ -165,7 +166,7 @@ def test_hysteresis_softens_unloading_only():
 
 @pytest.mark.parametrize("t, scale", [(0.0, 0.3), (0.01, 0.3 + 0.7 * 0.5), (0.02, 1.0), (0.05, 1.0)])
 def test_torque_activation_ramps_from_its_touchdown_fraction(t, scale):
-    pos = np.array([[0.0, 0.0, 0.3], [0.0, 0.0, 0.5]])
+    pos = body_states([[0.0, 0.0, 0.3], [0.0, 0.0, 0.5]])
     vel = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 3.0]])
     k, c, tau0, reference = 400.0, 2.0, 15.0, 0.1
     p = np.array([0.0, 1.0, k, c, tau0, reference, 0.0, 0.02, 0.3])    # ramp 20 ms from 30 %

@@ -6,7 +6,9 @@ Every component kernel has the signature
 
 p       float64[:]  the component's packed parameters (body indices stored as floats)
 t       float       time since touchdown [s]
-pos     (n_bodies, 3) COM x, y [m] and angle [rad] of every body
+pos     (n_bodies, 5) COM x, y [m], angle [rad], sin(angle), cos(angle) of every body
+        (the equations of motion compute the sines once per call; ``body_states``
+        builds this layout from x, y, angle for a kernel called directly)
 vel     (n_bodies, 3) COM velocity [m/s] and angular velocity [rad/s] (clockwise +)
 xs      float64[:]  the component's own extra states (may be empty)
 wrench  (n_bodies, 3) accumulate force x, y [N] and clockwise torque about the COM [N m]
@@ -19,8 +21,7 @@ kinetic + potential + elastic - integral(nonconservative power) is constant.
 """
 from __future__ import annotations
 
-import math
-
+import numpy as np
 from numba import njit
 
 
@@ -31,8 +32,8 @@ def body_point(pos, vel, body, along, transverse):
     Returns px, py, vx, vy, wx, wy; with e = (sin, cos), n = (cos, -sin) and
     r = along*e + transverse*n, dr/dtheta = along*n - transverse*e = (wx, wy).
     """
-    s = math.sin(pos[body, 2])
-    c = math.cos(pos[body, 2])
+    s = pos[body, 3]                # sin, cos of the angle (pos's layout)
+    c = pos[body, 4]
     rx = along * s + transverse * c
     ry = along * c - transverse * s
     wx = along * c - transverse * s
@@ -40,6 +41,12 @@ def body_point(pos, vel, body, along, transverse):
     omega = vel[body, 2]
     return (pos[body, 0] + rx, pos[body, 1] + ry,
             vel[body, 0] + wx * omega, vel[body, 1] + wy * omega, wx, wy)
+
+
+def body_states(pose) -> np.ndarray:
+    """The kernels' ``pos`` layout from rows of COM x, y [m] and angle [rad]."""
+    pose = np.asarray(pose, dtype=float).reshape(-1, 3)
+    return np.column_stack([pose, np.sin(pose[:, 2]), np.cos(pose[:, 2])])
 
 
 @njit(cache=True)

@@ -14,7 +14,6 @@ dissipating c d'^2.
 """
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass
 
 from numba import njit
@@ -103,9 +102,9 @@ def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     bone = int(p[0])
     soft = int(p[1])
     rest_ax, rest_tr = p[4], p[5]
-    ebx, eby = math.sin(pos[bone, 2]), math.cos(pos[bone, 2])
+    ebx, eby = pos[bone, 3], pos[bone, 4]          # sin, cos of the angles (kernel_tools)
     nbx, nby = eby, -ebx
-    esx, esy = math.sin(pos[soft, 2]), math.cos(pos[soft, 2])
+    esx, esy = pos[soft, 3], pos[soft, 4]
     nsx, nsy = esy, -esx
     wb, ws = vel[bone, 2], vel[soft, 2]
     energy = 0.0
