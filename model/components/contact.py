@@ -151,7 +151,7 @@ class Contact(Component):
                      f"compression beyond pad thickness: contact {self.label}"),))
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     body = int(p[0])
     px, py, vx, vy, wx, wy = body_point(pos, vel, body, p[1], p[2])

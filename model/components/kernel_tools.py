@@ -18,6 +18,12 @@ out     float64[:]  write the component's reported outputs (GRF, torque, ...)
 It returns the energy stored in its conservative part V [J] and the power of its
 non-conservative part [W] (actual force minus -dV/dq, times velocity), so that
 kinetic + potential + elastic - integral(nonconservative power) is constant.
+
+Kernels and these helpers are compiled with ``inline="always"``: the
+equations of motion call every component every right-hand-side evaluation,
+and a compiled call that passes eight arrays (each a struct of pointers,
+shape and strides) cost more than most kernels' arithmetic
+(benchmarks/README.md, "Profile").
 """
 from __future__ import annotations
 
@@ -25,7 +31,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def body_point(pos, vel, body, along, transverse):
     """Lab position and velocity of a body-frame point, and d(point - COM)/d(angle).
 
@@ -49,7 +55,7 @@ def body_states(pose) -> np.ndarray:
     return np.column_stack([pose, np.sin(pose[:, 2]), np.cos(pose[:, 2])])
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def add_point_force(wrench, body, fx, fy, wx, wy):
     """Apply force (fx, fy) [N] at a point with d(point - COM)/d(angle) = (wx, wy);
     its clockwise moment about the COM is F . (wx, wy)."""
