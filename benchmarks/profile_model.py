@@ -20,7 +20,7 @@ the cumulative time of the engine's batched simulation, of ``updated``
 
 The machine is shared: the one-landing and one-thread figures are CPU time of
 the timing thread (``time.thread_time``), which the other users' load does not
-inflate the way it inflates wall time (at a load average of 5-7 on the 2
+inflate the way it inflates wall time (at a load average of about 5 on the 2
 cores the wall-clock split put two thirds of a landing in the integrator's own
 work; in CPU time the right-hand side is nearly all of it). The two-thread
 kernel and the thread speed-up are wall time, medians of interleaved repeats.
