@@ -2,10 +2,7 @@
 
 Steps are accepted when the RMS of the local error estimate, scaled by
 atol + rtol*|y|, is <= 1 (Dormand & Prince 1980; step control as in Hairer,
-Norsett & Wanner 1993, Sec. II.4, including their rule that the step after
-a rejected one may not grow: at the contact and friction kinks the
-controller otherwise grows into the same rejection again, 3-9 % of the
-steps of the seed and the library, benchmarks/step_control.py). Between accepted steps the state at the
+Norsett & Wanner 1993, Sec. II.4). Between accepted steps the state at the
 requested output times is the cubic Hermite interpolant of the step's end
 values and slopes (the step end slope is the FSAL stage, so it is free).
 After each accepted step the components settle their own discrete states
@@ -70,7 +67,6 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
     h_min = 1e-13
     steps = 0
     status = 0
-    rejected = False                                   # the last attempted step was rejected
     while next_out < n_out:
         if steps >= max_steps:
             status = 2
@@ -103,7 +99,6 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
         error = math.sqrt(total / n)
         if not math.isfinite(error) or not spd:
             h *= 0.25                              # retry smaller; persistent trouble ends below
-            rejected = True
             if h < h_min:
                 status = 3 if spd else 4
                 break
@@ -134,11 +129,9 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
             pos0[:, :] = work[0]
             vel0[:, :] = work[1]
             factor = 5.0 if error == 0.0 else min(5.0, max(0.2, 0.9 * error ** -0.2))
-            h *= min(factor, 1.0) if rejected else factor
-            rejected = False
+            h *= factor
         else:
             h *= max(0.2, 0.9 * error ** -0.2)
-            rejected = True
             if h < h_min:
                 status = 1
                 break
