@@ -22,7 +22,7 @@ kinetic + potential + elastic - integral(nonconservative power) is constant.
 Kernels and these helpers are compiled with ``inline="always"``: the
 equations of motion call every component every right-hand-side evaluation,
 and a compiled call that passes eight arrays (each a struct of pointers,
-shape and strides) cost more than most kernels' arithmetic
+shape and strides) costs more than most kernels' arithmetic
 (benchmarks/README.md, "Profile").
 """
 from __future__ import annotations
