@@ -12,7 +12,7 @@ import numpy as np
 
 from pipeline.errors import InputError
 from pipeline.kinematics import SEGMENTS
-from pipeline.signal import nonfinite_where
+from pipeline.signal import finite_runs, nonfinite_where
 
 # Adult segment lengths between joint centres [m]: a generous envelope around
 # de Leva (1996, Table 1) means (foot 0.26 m, shank 0.43 m, thigh 0.42 m for
@@ -182,3 +182,107 @@ def check_landing_peak(peak_bw, /, *, field: str) -> float:
         raise InputError(None, field, f"a peak vertical force of {low:g}-{high:g} body weights{hint}",
                          f"{peak_bw:.3g} BW")
     return float(peak_bw)
+
+
+# A plate channel held at its largest value for this long [s] is clipped (an
+# amplifier or ADC at the end of its range): a landing's force changes by tens of
+# newtons per millisecond near its peak, so even a 16-bit ADC step (about 0.3 N on
+# a 10 kN range) is crossed within a sample. ESTIMATE.
+SATURATION_MIN_HOLD_S = 0.005
+# A landing's vertical force rises from the contact threshold to half its peak
+# within this time [s]: drop-landing impact peaks come 5-40 ms after contact
+# (McNitt-Gray 1993, J Biomech 26:1037-1046; OpenCap's forefoot drop jumps reach
+# half their peak in 24-32 ms). A slower rise is the plate's zero drifting up
+# through the threshold, or a step onto the plate. ESTIMATE: 150 ms.
+MAX_LANDING_RISE_S = 0.15
+# The plate's zero across the unloaded parts of one record [N], after the
+# baseline is removed: a move above this is a warning (1.5 % of a 70 kg body
+# weight). ESTIMATE; piezoelectric plates drift by a few N per minute when their
+# charge amplifiers are not reset. A larger drift either crosses the contact
+# threshold (a slow "touchdown": MAX_LANDING_RISE_S) or pulls the vertical force
+# below zero (the ground cannot pull: check_no_pull).
+ZERO_DRIFT_WARN_N = 10.0
+
+
+def check_saturation(plates, /, *, min_load_n: float) -> None:
+    """No plate force channel that carries more than ``min_load_n`` [N] holds its
+    largest magnitude for ``SATURATION_MIN_HOLD_S`` or longer (a flat top)."""
+    rate_hz = 1.0 / float(np.median(np.diff(plates.time_s)))
+    n_hold = max(3, int(np.ceil(SATURATION_MIN_HOLD_S * rate_hz - 1e-9)))
+    for plate in plates.plates:
+        for axis, name in enumerate("xyz"):
+            values = np.asarray(plate.force_n[:, axis], dtype=float)
+            for extreme in (np.nanmax(values), np.nanmin(values)):
+                if not abs(extreme) > min_load_n:
+                    continue
+                held = np.abs(values - extreme) <= 1e-6 * abs(extreme)
+                runs = finite_runs(held)
+                start, stop = max(runs, key=lambda r: r[1] - r[0])
+                if stop - start >= n_hold:
+                    raise InputError(None, f"{plate.name} f{name}", "a force that never holds its extreme value "
+                                     f"for {SATURATION_MIN_HOLD_S * 1e3:g} ms (a flat top is a saturated "
+                                     "amplifier or ADC: the true peak is unknown)",
+                                     f"{extreme:.6g} N held for {(stop - start) / rate_hz * 1e3:.3g} ms from "
+                                     f"{plates.time_s[start]:.4f} s")
+
+
+def check_landing_rise(vertical_n, time_s, /, *, touchdown_index: int, peak_index: int) -> float:
+    """Time [s] from touchdown to half the contact's peak, if within ``MAX_LANDING_RISE_S``."""
+    vertical = np.asarray(vertical_n, dtype=float)
+    half = vertical[touchdown_index:peak_index + 1] >= 0.5 * vertical[peak_index]
+    rise_s = float(time_s[touchdown_index + int(np.argmax(half))] - time_s[touchdown_index])
+    if rise_s > MAX_LANDING_RISE_S:
+        raise InputError(None, "vertical force", f"a landing's rise from touchdown to half its peak within "
+                         f"{MAX_LANDING_RISE_S * 1e3:g} ms (a slower rise is the plate zero drifting through the "
+                         "contact threshold, or a step onto the plate)",
+                         f"{rise_s * 1e3:.0f} ms from the touchdown found at {time_s[touchdown_index]:.3f} s")
+    return rise_s
+
+
+def zero_drift_n(vertical_n, time_s, /, *, threshold_n: float, min_duration_s: float) -> tuple[float, float]:
+    """(largest move [N], time [s]) of the plate's zero across the unloaded stretches
+    (|F_v| below ``threshold_n`` for ``min_duration_s`` or more) of a record whose
+    baseline was removed: each stretch's straight-line fit at its two ends. The
+    caller warns above ``ZERO_DRIFT_WARN_N``."""
+    vertical = np.asarray(vertical_n, dtype=float)
+    time_s = np.asarray(time_s, dtype=float)
+    rate_hz = 1.0 / float(np.median(np.diff(time_s)))
+    worst, where = 0.0, float(time_s[0])
+    for start, stop in finite_runs(np.abs(vertical) < threshold_n):
+        if (stop - start) / rate_hz < min_duration_s or stop - start < 3:
+            continue
+        t, v = time_s[start:stop], vertical[start:stop]
+        slope, intercept = np.polyfit(t - t[0], v, 1)
+        for end_s, level in ((t[0], intercept), (t[-1], intercept + slope * (t[-1] - t[0]))):
+            if abs(level) > abs(worst):
+                worst, where = float(level), float(end_s)
+    return worst, where
+
+
+def check_no_pull(vertical_n, time_s, /, *, threshold_n: float, min_duration_s: float) -> None:
+    """The ground pushes and never pulls: the vertical force stays above
+    ``-threshold_n`` [N] except for blips shorter than ``min_duration_s`` [s]."""
+    vertical = np.asarray(vertical_n, dtype=float)
+    rate_hz = 1.0 / float(np.median(np.diff(time_s)))
+    for start, stop in finite_runs(vertical < -threshold_n):
+        if (stop - start) / rate_hz >= min_duration_s:
+            low = start + int(np.argmin(vertical[start:stop]))
+            raise InputError(None, "vertical force", f"a ground that pushes (above -{threshold_n:g} N once the "
+                             "baseline is removed; lower is a drifting plate zero, a wrong sign or a wrong "
+                             "vertical axis)", f"{vertical[low]:.1f} N at {time_s[low]:.3f} s, below "
+                             f"-{threshold_n:g} N for {(stop - start) / rate_hz * 1e3:.0f} ms")
+
+
+def check_vertical_axis(plates, /) -> None:
+    """The declared vertical axis carries the largest force: the body's weight
+    and the landing's impact act along it, any horizontal force is smaller
+    (friction: a landing's horizontal peak is well under its vertical one)."""
+    total = sum(np.asarray(plate.force_n, dtype=float) for plate in plates.plates)
+    peaks = np.nanmax(np.abs(total), axis=0)
+    up = plates.vertical_axis
+    largest = int(np.argmax(peaks))
+    if largest != up and peaks[largest] > 0:
+        raise InputError(None, "vertical axis", f"the lab axis that carries the weight and the impact ('{'xyz'[up]}' "
+                         f"declared; set lab.vertical_axis in subject.yaml)",
+                         f"at most {peaks[up]:.4g} N along {'xyz'[up]} but {peaks[largest]:.4g} N along "
+                         f"{'xyz'[largest]}")

@@ -1,9 +1,11 @@
 """Atomic, deterministic file writing and small readers for processed files."""
 from __future__ import annotations
 
+import errno
 import hashlib
 import json
 import os
+import re
 import tempfile
 from contextlib import contextmanager
 from pathlib import Path
@@ -30,6 +32,11 @@ def atomic_path(path, *, suffix: str = ".tmp"):
     try:
         yield Path(tmp)
         os.replace(tmp, path)
+    except OSError as error:
+        Path(tmp).unlink(missing_ok=True)
+        if error.errno in (errno.ENOSPC, errno.EDQUOT):
+            raise InputError(path, "file", "space to write it", "no space left on device") from None
+        raise
     except BaseException:
         Path(tmp).unlink(missing_ok=True)
         raise
@@ -91,13 +98,76 @@ def read_json(path):
         return json.load(handle)
 
 
+class _Refused(yaml.YAMLError):
+    """A construct the strict loader refuses: (field, expected, got) for the InputError."""
+
+    def __init__(self, field, expected, got):
+        super().__init__(f"{field}: {got}")
+        self.parts = (field, expected, got)
+
+
+_SEXAGESIMAL = re.compile(r"^[-+]?[0-9][0-9_]*(?::[0-5]?[0-9])+(?:\.[0-9_]*)?$")
+
+
+class StrictLoader(yaml.SafeLoader):
+    """PyYAML's safe loader without three YAML 1.1 surprises of a hand-written
+    file: a key given twice (PyYAML keeps the last one silently), aliases (``*a``:
+    a kilobyte of nested aliases expands exponentially, and no file we read needs
+    them) and base-60 numbers (``1:22`` read as 82)."""
+
+    def compose_node(self, parent, index):
+        if self.check_event(yaml.AliasEvent):
+            event = self.peek_event()
+            raise _Refused(f"line {event.start_mark.line + 1}", "no YAML aliases (write each value out)",
+                           f"the alias *{event.anchor}")
+        return super().compose_node(parent, index)
+
+    def construct_mapping(self, node, deep=False):
+        first_line = {}
+        for key_node, _ in node.value:
+            key = self.construct_object(key_node, deep=True)
+            if key in first_line:
+                raise _Refused(f"{key} (line {key_node.start_mark.line + 1})",
+                               "each key once in its mapping (the last one would silently win)",
+                               f"a second '{key}' (the first at line {first_line[key]})")
+            first_line[key] = key_node.start_mark.line + 1
+        return super().construct_mapping(node, deep=deep)
+
+    def construct_yaml_int(self, node):
+        return self._not_base_60(node) or super().construct_yaml_int(node)
+
+    def construct_yaml_float(self, node):
+        return self._not_base_60(node) or super().construct_yaml_float(node)
+
+    def _not_base_60(self, node):
+        """A plain ``1:22`` stays the text it is (the schema then asks for a number)."""
+        return node.value if _SEXAGESIMAL.match(node.value) else None
+
+
+StrictLoader.add_constructor("tag:yaml.org,2002:int", StrictLoader.construct_yaml_int)
+StrictLoader.add_constructor("tag:yaml.org,2002:float", StrictLoader.construct_yaml_float)
+
+
+def load_yaml_text(text, *, file):
+    """YAML text to a Python object with :class:`StrictLoader`; its refusals and
+    syntax errors are one InputError naming ``file``."""
+    try:
+        return yaml.load(text, Loader=StrictLoader)
+    except _Refused as error:
+        raise InputError(file, *error.parts) from None
+    except yaml.YAMLError as error:
+        mark = getattr(error, "problem_mark", None)
+        where = f"line {mark.line + 1}" if mark else "YAML"
+        raise InputError(file, where, "valid YAML", getattr(error, "problem", None)) from None
+
+
 def read_yaml(path):
-    """YAML file to a Python object; every way the file can fail to be readable
-    YAML text (missing, a folder, no permission, not UTF-8, bad syntax) is one
-    InputError."""
+    """YAML file to a Python object (:func:`load_yaml_text`); every way the file
+    can fail to be readable YAML text (missing, a folder, no permission, not
+    UTF-8, bad syntax, a duplicate key, an alias) is one InputError."""
     try:
         with open(path, encoding="utf-8") as handle:
-            return yaml.safe_load(handle)
+            text = handle.read()
     except FileNotFoundError:
         raise InputError(path, "file", "an existing file", "no such file") from None
     except IsADirectoryError:
@@ -107,10 +177,7 @@ def read_yaml(path):
     except UnicodeDecodeError as error:
         raise InputError(path, "file", "UTF-8 text", f"byte {error.object[error.start]:#04x} at offset "
                          f"{error.start} (a binary file, or another encoding)") from None
-    except yaml.YAMLError as error:
-        mark = getattr(error, "problem_mark", None)
-        where = f"line {mark.line + 1}" if mark else "YAML"
-        raise InputError(path, where, "valid YAML", getattr(error, "problem", None)) from None
+    return load_yaml_text(text, file=path)
 
 
 def read_csv(path) -> pd.DataFrame:

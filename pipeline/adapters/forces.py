@@ -14,7 +14,7 @@ from pipeline import plausibility
 from pipeline.errors import InputError, warn
 
 
-def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded):
+def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded, max_unloaded_n=50.0):
     """Sum of a trial's plates with the baseline removed, a baseline report and the meta.
 
     A quiet-standing trial may never unload the plate; without an unloaded
@@ -23,6 +23,8 @@ def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded):
     meta = files.read_json(meta_path)
     plates = tables.plates_from_table(files.read_csv(table_path), meta=meta)
     try:
+        plausibility.check_vertical_axis(plates)
+        plausibility.check_saturation(plates, min_load_n=max_unloaded_n)
         try:
             plates, found = plate_forces.remove_baseline(plates, cop_threshold_n=cop_threshold_n)
             baseline = {"window_s": list(found.window_s), "automatic": found.automatic,
@@ -46,6 +48,21 @@ def _vertical(total, vertical_axis):
     return total.force_n[:, vertical_axis]
 
 
+def _check_zero(vertical, time_s, *, threshold_n, min_flight_s, source, min_duration_s=0.010):
+    """The ground never pulls; a plate zero that moves across the record's unloaded
+    stretches is a warning line (a larger drift stops at the pull or the touchdown's rise)."""
+    try:
+        plausibility.check_no_pull(vertical, time_s, threshold_n=threshold_n, min_duration_s=min_duration_s)
+    except InputError as error:
+        raise error.with_file(source) from None
+    move_n, at_s = plausibility.zero_drift_n(vertical, time_s, threshold_n=threshold_n,
+                                             min_duration_s=min_flight_s)
+    if abs(move_n) > plausibility.ZERO_DRIFT_WARN_N:
+        warn(source, "vertical force", f"the plate zero moves by {move_n:+.1f} N (at {at_s:.3f} s) across the "
+             f"unloaded parts of the record, more than {plausibility.ZERO_DRIFT_WARN_N:g} N: a drifting "
+             "amplifier; forces and the body mass carry this offset")
+
+
 def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
     """Touchdown, lift-off and the contact's peak; raises (naming ``source``) if no landing."""
     try:
@@ -54,6 +71,10 @@ def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
     except InputError as error:
         raise error.with_file(source) from None
     peak = plate_forces.contact_peak_index(vertical, contact=contact)
+    try:
+        plausibility.check_landing_rise(vertical, time_s, touchdown_index=contact.touchdown_index, peak_index=peak)
+    except InputError as error:
+        raise error.with_file(source) from None
     return {"touchdown_s": contact.touchdown_s, "touchdown_index": contact.touchdown_index,
             "liftoff_s": contact.liftoff_s, "liftoff_index": contact.liftoff_index,
             "peak_vertical_n": float(vertical[peak]), "time_to_peak_s": float(time_s[peak] - contact.touchdown_s)}
@@ -65,6 +86,8 @@ def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_fli
                                                         require_unloaded=find_touchdown)
     vertical = _vertical(total, axis)
     source = info["provenance"]["path"]
+    if baseline["window_s"] is not None:
+        _check_zero(vertical, time_s, threshold_n=contact_threshold_n, min_flight_s=min_flight_s, source=source)
     contact = (_contact_summary(vertical, time_s, threshold_n=contact_threshold_n, min_flight_s=min_flight_s,
                                 source=source) if find_touchdown
                else {"touchdown_s": None, "touchdown_index": None, "liftoff_s": None, "liftoff_index": None})

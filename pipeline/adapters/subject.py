@@ -16,6 +16,20 @@ from pipeline.errors import InputError
 SCHEMA_DIR = Path(__file__).resolve().parents[2] / "workflow" / "schemas"
 
 
+# each schema pattern in words (a regular expression is no message for a person)
+PATTERN_WORDS = {
+    "^[A-Za-z0-9][A-Za-z0-9_-]*$": "a name of letters, digits, '_' and '-' that starts with a letter or digit",
+    "^(?!.*\\.\\.)[A-Za-z0-9_][A-Za-z0-9_./ -]*$":
+        "a file name inside the subject folder (letters, digits, '_', '-', '.', '/', ' '; no '..')",
+    "^[+-][xyz]$": "a signed lab axis (+x, -x, +y, -y, +z or -z)",
+}
+
+
+def _shown(value):
+    """A value as the file holds it: text in quotes, so "82" (text) is not read as 82."""
+    return f'"{value}"' if isinstance(value, str) else value
+
+
 def _dotted(path) -> str:
     return ".".join(str(part) for part in path) or "<top level>"
 
@@ -39,9 +53,10 @@ def _expected(error: jsonschema.ValidationError) -> tuple[str, str, object]:
     if error.validator == "enum":
         return field, f"one of {error.validator_value}", error.instance
     if error.validator == "pattern":
-        return field, "a safe name (letters, digits, '_', '-', '.'; no '..')", error.instance
+        return field, PATTERN_WORDS.get(error.validator_value, f"text matching {error.validator_value}"), \
+            _shown(error.instance)
     if error.validator == "type":
-        return field, f"a {error.validator_value}", error.instance
+        return field, f"a {error.validator_value}", _shown(error.instance)
     return field, error.message, None
 
 
@@ -132,3 +147,15 @@ def load_subject(path) -> dict:
 
 def load_config(path) -> dict:
     return validate(read_yaml(path), schema_name="config", file=path)
+
+
+def check_output_dirs(config: dict, *, file) -> None:
+    """The processed and reports folders (logs live in the processed one) neither
+    are, contain nor lie inside the raw folder: no stage may write under raw/."""
+    raw = Path(config["raw_dir"]).resolve()
+    for key in ("processed_dir", "reports_dir"):
+        folder = Path(config[key]).resolve()
+        if folder == raw or folder.is_relative_to(raw) or raw.is_relative_to(folder):
+            relation = ("is" if folder == raw else "lies inside" if folder.is_relative_to(raw) else "contains")
+            raise InputError(file, key, f"a folder apart from raw_dir '{config['raw_dir']}' (recordings are "
+                             f"never written to)", f"'{config[key]}', which {relation} it")

@@ -1,10 +1,11 @@
 # Config and subjects, validated when the workflow is parsed; trials and paths.
+import os
 import sys
 from pathlib import Path
 
 from snakemake.utils import validate
 
-from pipeline.adapters.subject import load_subject, validate as validate_document
+from pipeline.adapters.subject import check_output_dirs, load_subject, validate as validate_document
 from pipeline.errors import InputError
 from pipeline.inertia.estimates import missing_inputs as missing_inertia_inputs
 
@@ -20,6 +21,10 @@ try:
 except InputError as error:
     _stop(error)
 validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
+try:
+    check_output_dirs(config, file=(workflow.configfiles or ["config"])[-1])
+except InputError as error:
+    _stop(error)
 
 RAW = Path(config["raw_dir"])
 OUT = Path(config["processed_dir"])
@@ -42,6 +47,13 @@ def _load_subjects():
 
 SUBJECTS = _load_subjects()
 SOFT_TISSUE_ROLES = {"shank": "shank_test", "thigh": "thigh_test"}
+
+
+def project_file(*parts):
+    """A file of the code's own tree, relative to the working directory: Snakemake
+    records each job's input paths, and an absolute one would make a copied or moved
+    project rerun every job that reads it ("Set of input files has changed")."""
+    return Path(os.path.relpath(Path(workflow.basedir, *parts)))
 
 
 def subject_yaml(wildcards):

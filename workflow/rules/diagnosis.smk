@@ -5,7 +5,7 @@
 # checkpoint: `snakemake -n` plans every job before anything runs.
 
 DIAGNOSIS_SLOTS = 3         # pipeline.diagnosis.stage.TOP_K
-CALIBRATION = Path(workflow.basedir) / "pipeline" / "diagnosis" / "calibration.yaml"
+CALIBRATION = project_file("pipeline", "diagnosis", "calibration.yaml")
 
 
 def _has_rule(name):

@@ -1,8 +1,8 @@
 # A subject's model (parameters with provenance), each landing's touchdown state, and the
 # simulations of every landing in every variant (docs/model-parameters.md, docs/data.md).
 
-DEFAULTS = Path(workflow.basedir) / "model" / "params" / "defaults.yaml"
-SEED_PARAMS = Path(workflow.basedir) / "model" / "params" / "pain_challis_2006.yaml"
+DEFAULTS = project_file("model", "params", "defaults.yaml")
+SEED_PARAMS = project_file("model", "params", "pain_challis_2006.yaml")
 
 
 wildcard_constraints:

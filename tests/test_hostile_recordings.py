@@ -1,0 +1,146 @@
+"""Wrong plates, wrong clocks, wrong orientations and hand-written YAML that still
+read: each either stops with one line naming the file, the field and what was
+expected (nothing half-written in processed/, nothing under raw/ changed), or,
+when unusual but physical, is kept with a ``warning:`` line. The real OpenCap
+drop jumps pass every check unwarned, so no check refuses a real landing.
+
+Most cases are a copy of the real OpenCap subject with one thing changed."""
+from __future__ import annotations
+
+import errno
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+import yaml
+
+from pipeline.adapters import files
+from pipeline.errors import InputError
+from tests.support.workflow import tree_digest
+from tests.test_robustness import cli
+
+REPO = Path(__file__).resolve().parents[1]
+REALDATA = Path(__file__).parents[2] / "shared" / "realdata"
+
+
+@pytest.fixture
+def opencap(tmp_path):
+    """raw/opencap-s5 copied into a fresh project (its two real drop jumps)."""
+    folder = tmp_path / "raw" / "opencap-s5"
+    shutil.copytree(REPO / "raw" / "opencap-s5", folder)
+    return folder
+
+
+def edit_yaml(path, change):
+    document = yaml.safe_load(path.read_text())
+    change(document)
+    path.write_text(yaml.safe_dump(document, sort_keys=False))
+
+
+def run_forces(capsys, folder, trial, out, *, expect_error=True):
+    """ingest-forces, then forces, for one trial; (status, stderr) of the step that
+    stopped (or of forces), and the processed folder's file names afterwards."""
+    raw_before = tree_digest(folder)
+    meta, table = out / trial / "forces_raw.json", out / trial / "forces_raw.csv"
+    status, _, err = cli(capsys, "ingest-forces", "--subject", folder / "subject.yaml", "--trial", trial,
+                         "--out", table, "--meta", meta)
+    if status == 0:
+        status, _, err = cli(capsys, "forces", "--table", table, "--meta", meta,
+                             "--out", out / trial / "forces.csv", "--events", out / trial / "events.json")
+    assert tree_digest(folder) == raw_before, "a stage changed raw/"
+    if expect_error:
+        lines = [line for line in err.strip().splitlines() if not line.startswith("note: ")]
+        assert status == 2 and len(lines) == 1 and lines[0].startswith("error: "), err
+        assert not (out / trial / "forces.csv").exists() and not (out / trial / "events.json").exists()
+        assert not list(out.rglob(".*.tmp")), "a temporary file was left behind"
+        return lines[0]
+    assert status == 0, err
+    return err
+
+
+def mot_columns(table, plate, axis):
+    return f"{plate}_ground_force_v{axis}"
+
+
+def rewrite_mot(path, change):
+    """Apply ``change(table)`` to the numbers of an OpenCap force MOT (header kept)."""
+    import pandas as pd
+
+    lines = path.read_text().splitlines()
+    end = next(i for i, line in enumerate(lines) if line.strip() == "endheader") + 1
+    columns = lines[end].strip().split("\t")
+    table = pd.DataFrame([[float(v) for v in line.split()] for line in lines[end + 1:]], columns=columns)
+    change(table)
+    body = ["\t".join(f"{v:.8f}" for v in row) for row in table.to_numpy()]
+    path.write_text("\n".join(lines[:end + 1] + body) + "\n")
+
+
+# ---------------------------------------------------------------- the real recordings pass
+
+@pytest.mark.parametrize("trial", ["DJ1", "DJ2"])
+def test_the_real_opencap_drop_jumps_pass_every_force_check_unwarned(opencap, tmp_path, capsys, trial):
+    shared = REALDATA / "opencap-dropjump"
+    if shared.is_dir():          # the shared copy, as published (raw/opencap-s5 holds the same files unmodified)
+        for name in (f"{trial}.trc", f"{trial}_forces.mot"):
+            shutil.copy(shared / name, opencap / name)
+    err = run_forces(capsys, opencap, trial, tmp_path / "processed", expect_error=False)
+    assert "warning" not in err
+
+
+# ---------------------------------------------------------------- plates
+
+def drift(newtons_per_s, *, from_s=0.0, plate="R"):
+    """A linear drift of one plate's vertical channel from ``from_s`` on."""
+    def change(table):
+        ramp = newtons_per_s * np.clip(table["time"] - from_s, 0.0, None)
+        table[f"{plate}_ground_force_vy"] = table[f"{plate}_ground_force_vy"] + ramp
+    return change
+
+
+def test_a_plate_zero_drifting_up_through_the_contact_threshold_stops_at_the_slow_touchdown(opencap, tmp_path, capsys):
+    # the zero starts drifting at 1.0 s: above 20 N at 1.07 s, before the true touchdown at 1.49 s
+    rewrite_mot(opencap / "DJ1_forces.mot", drift(300.0, from_s=1.0))
+    line = run_forces(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "DJ1_forces.mot: vertical force: expected a landing's rise from touchdown to half its peak within 150 ms" in line
+    assert "the plate zero drifting" in line and "found at 1.067 s" in line
+
+
+@pytest.mark.parametrize("rate", [52.0, -52.0])
+def test_a_plate_zero_drifting_across_the_record_stops(opencap, tmp_path, capsys, rate):
+    # 150 N over the 2.9 s record: the baseline window's level is only right at one instant
+    rewrite_mot(opencap / "DJ1_forces.mot", drift(rate))
+    line = run_forces(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "DJ1_forces.mot: vertical force: expected a" in line and "drift" in line
+
+
+def test_a_small_drift_is_kept_with_a_warning(opencap, tmp_path, capsys):
+    # 16 N over the record: below the contact threshold, the zero still moves by more than 10 N
+    rewrite_mot(opencap / "DJ1_forces.mot",
+                lambda t: t.__setitem__("R_ground_force_vy", t["R_ground_force_vy"] + 16.0 * t["time"] / t["time"].max()))
+    err = run_forces(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
+    warnings = [line for line in err.splitlines() if line.startswith("warning: ")]
+    assert len(warnings) == 1 and "DJ1_forces.mot: vertical force: the plate zero moves by " in warnings[0]
+    # the zero is taken in the baseline window; at the record's start the ramp is that far below it
+    events = files.read_json(tmp_path / "processed" / "DJ1" / "events.json")
+    window_mid_s = np.mean(events["baseline"]["window_s"])
+    end_s = float(files.read_csv(tmp_path / "processed" / "DJ1" / "forces.csv")["time_s"].iloc[-1])
+    moved = float(warnings[0].split("moves by ")[1].split(" N")[0])
+    assert moved == pytest.approx(-16.0 * window_mid_s / end_s, abs=0.5)
+
+
+def test_a_saturated_plate_stops_with_its_flat_top(opencap, tmp_path, capsys):
+    def clip(table):
+        for plate in ("R", "L"):
+            table[mot_columns(table, plate, "y")] = table[mot_columns(table, plate, "y")].clip(upper=1000.0)
+    rewrite_mot(opencap / "DJ1_forces.mot", clip)
+    line = run_forces(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "DJ1_forces.mot: R fy: expected a force that never holds its extreme value for 5 ms" in line
+    assert "got 1000 N held for" in line
+
+
+def test_a_wrong_vertical_axis_names_the_axis_that_carries_the_weight(opencap, tmp_path, capsys):
+    edit_yaml(opencap / "subject.yaml", lambda d: d["lab"].update(vertical_axis="z"))
+    line = run_forces(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "DJ1_forces.mot: vertical axis: expected the lab axis that carries the weight and the impact ('z'" in line
+    assert "along y" in line
