@@ -202,12 +202,18 @@ def test_units_come_from_the_address():
     assert unit_of("ankle_torque.stiffness_n_m_per_deg") == "N m/deg"
 
 
+class _NoAliases(yaml.SafeDumper):
+    def ignore_aliases(self, data):
+        return True
+
+
 def _subject_with(tmp_path, change):
     folder = tmp_path / "raw" / "pain-challis-2006"
     folder.mkdir(parents=True)
     document = yaml.safe_load((REPO / "raw" / "pain-challis-2006" / "subject.yaml").read_text())
     change(document)
-    (folder / "subject.yaml").write_text(yaml.safe_dump(document))
+    # a hand-written file has no aliases (the loader refuses them): each value written out
+    (folder / "subject.yaml").write_text(yaml.dump(document, Dumper=_NoAliases))
     return folder / "subject.yaml"
 
 
