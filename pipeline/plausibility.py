@@ -24,12 +24,17 @@ SEGMENT_LENGTH_RANGE_M = {
 # percentiles span roughly 50-135 kg (CDC anthropometric reference data, Fryar et
 # al. 2021, Vital Health Stat 3(46)); 20 kg admits children from about 6 years.
 BODY_MASS_RANGE_KG = (20.0, 300.0)
-# Peak vertical GRF of a landing [BW]. Lower bound from physics: over a landing
-# contact the ground must remove the downward momentum, so the mean vertical force
-# exceeds body weight and so does the peak. Upper bound an ESTIMATE: about twice
-# the largest drop-landing peaks reported, 11 BW from 1.28 m (McNitt-Gray 1993,
-# J Biomech 26:1037-1046).
-LANDING_PEAK_RANGE_BW = (1.0, 20.0)
+# Peak vertical GRF of a landing [BW], two tiers. Impossible (stops): at or below
+# 1 BW, from physics (over a landing contact the ground must remove the downward
+# momentum, so the mean vertical force exceeds body weight and so does the peak);
+# above 100 BW, an ESTIMATE: 2.5 times the seed's rigid model (40.5 BW on a
+# heel-first landing: a body without soft tissue, the stiffest landing the model
+# allows), beyond it a mis-scaled force or body mass. Unusual (a warning): above
+# 12 BW, just above the largest drop-landing peaks reported, 11 BW from 1.28 m
+# (McNitt-Gray 1993, J Biomech 26:1037-1046); heel-first landings with heel-pad
+# bottoming and stiff landings from higher drops reach 20 BW and more.
+LANDING_PEAK_RANGE_BW = (1.0, 100.0)
+LANDING_PEAK_UNUSUAL_BW = 12.0
 # Any one plate sample [N]. ESTIMATE from vendor measuring ranges: Kistler
 # multicomponent plates measure Fz up to 20 kN, AMTI OR6-7 up to 8.9 kN; a larger
 # sample is beyond what a lab plate records, so the file is corrupt or mis-scaled.
@@ -173,15 +178,20 @@ def check_body_mass(mass_kg, /, *, field: str) -> float:
     return float(mass_kg)
 
 
-def check_landing_peak(peak_bw, /, *, field: str) -> float:
-    """A landing's peak vertical GRF [BW] inside ``LANDING_PEAK_RANGE_BW``."""
+def check_landing_peak(peak_bw, /, *, field: str) -> str | None:
+    """Stops on a landing's peak vertical GRF [BW] outside ``LANDING_PEAK_RANGE_BW``;
+    returns a warning text above ``LANDING_PEAK_UNUSUAL_BW`` (unusual, physical), else None."""
     low, high = LANDING_PEAK_RANGE_BW
     if not np.isfinite(peak_bw) or not low < peak_bw <= high:
         hint = (" (a landing needs more than body weight: is the body mass too large?)" if peak_bw <= low
                 else " (is the body mass too small, or the force mis-scaled?)")
         raise InputError(None, field, f"a peak vertical force of {low:g}-{high:g} body weights{hint}",
                          f"{peak_bw:.3g} BW")
-    return float(peak_bw)
+    if peak_bw > LANDING_PEAK_UNUSUAL_BW:
+        return (f"{peak_bw:.3g} BW, above the {LANDING_PEAK_UNUSUAL_BW:g} BW of the stiffest drop landings "
+                "reported: kept (heel-pad bottoming or a high drop can reach it); check the body mass and the "
+                "force calibration")
+    return None
 
 
 # A plate channel held at its largest value for this long [s] is clipped (an

@@ -144,3 +144,113 @@ def test_a_wrong_vertical_axis_names_the_axis_that_carries_the_weight(opencap, t
     line = run_forces(capsys, opencap, "DJ1", tmp_path / "processed")
     assert "DJ1_forces.mot: vertical axis: expected the lab axis that carries the weight and the impact ('z'" in line
     assert "along y" in line
+
+
+# ---------------------------------------------------------------- hand-written YAML
+
+def load(tmp_path, text):
+    path = tmp_path / "subject.yaml"
+    path.write_text(text)
+    with pytest.raises(InputError) as error:
+        files.read_yaml(path)
+    message = str(error.value)
+    assert message.startswith(f"{path}: ") and "\n" not in message
+    return message
+
+
+def test_a_key_given_twice_stops_naming_both_lines(tmp_path):
+    message = load(tmp_path, "anthropometry:\n  body_mass_kg: 85\n  height_m: 1.8\n  body_mass_kg: 58\n")
+    assert "body_mass_kg (line 4): expected each key once in its mapping" in message
+    assert "the first at line 2" in message
+
+
+def test_a_trial_named_twice_stops(tmp_path):
+    message = load(tmp_path, "trials:\n  DJ1: {markers: a.trc}\n  DJ1: {markers: b.trc}\n")
+    assert "DJ1 (line 3): expected each key once" in message
+
+
+def test_a_base_60_number_stays_text_and_the_schema_asks_for_a_number(opencap):
+    text = (opencap / "subject.yaml").read_text()
+    document = yaml.safe_load(text)
+    document.setdefault("anthropometry", {})["body_mass_kg"] = "__MASS__"
+    (opencap / "subject.yaml").write_text(yaml.safe_dump(document, sort_keys=False).replace("__MASS__", "1:22"))
+    assert files.read_yaml(opencap / "subject.yaml")["anthropometry"]["body_mass_kg"] == "1:22"
+    from pipeline.adapters.subject import load_subject
+    with pytest.raises(InputError) as error:
+        load_subject(opencap / "subject.yaml")
+    assert 'anthropometry.body_mass_kg: expected a number, got "1:22"' in str(error.value)
+
+
+def test_a_quoted_number_is_shown_in_its_quotes(opencap):
+    edit_yaml(opencap / "subject.yaml", lambda d: d.setdefault("anthropometry", {}).update(body_mass_kg="82"))
+    from pipeline.adapters.subject import load_subject
+    with pytest.raises(InputError) as error:
+        load_subject(opencap / "subject.yaml")
+    assert 'anthropometry.body_mass_kg: expected a number, got "82"' in str(error.value)
+
+
+def test_an_alias_bomb_stops_at_once(tmp_path):
+    # nine levels of nine aliases: 9**9 strings if expanded, about 1 KB of text
+    lines = ['a0: &a0 "lol"']
+    for level in range(1, 10):
+        lines.append(f"a{level}: &a{level} [" + ", ".join([f"*a{level - 1}"] * 9) + "]")
+    message = load(tmp_path, "description:\n" + "\n".join("  " + line for line in lines) + "\n")
+    assert "expected no YAML aliases (write each value out), got the alias *a0" in message
+
+
+def test_a_periodic_subject_or_trial_name_is_refused_before_snakemake_sees_it(tmp_path):
+    from pipeline.adapters.subject import check_name
+    check_name("S01", file="config.yaml", field="subjects.0")
+    check_name("a" * 19, file="config.yaml", field="subjects.0")           # 19 repeats: Snakemake accepts it
+    with pytest.raises(InputError) as error:
+        check_name("s" + "ab" * 20, file="config.yaml", field="subjects.0")
+    assert "config.yaml: subjects.0: expected a name that does not end in one run" in str(error.value)
+    from snakemake.io import PeriodicityDetector
+    assert PeriodicityDetector().is_periodic("s" + "ab" * 20) and not PeriodicityDetector().is_periodic("a" * 19)
+
+
+# ---------------------------------------------------------------- where results are written
+
+def test_output_folders_at_or_inside_raw_are_refused():
+    from pipeline.adapters.subject import check_workflow_config
+    base = {"raw_dir": "raw", "processed_dir": "processed", "reports_dir": "reports", "subjects": []}
+    check_workflow_config(base, file="c.yaml")
+    check_workflow_config({**base, "processed_dir": "raw-derived"}, file="c.yaml")   # a sibling is fine
+    for key, value, relation in (("processed_dir", "raw", "which is it"),
+                                 ("processed_dir", "raw/processed", "which lies inside it"),
+                                 ("reports_dir", ".", "which contains it")):
+        with pytest.raises(InputError) as error:
+            check_workflow_config({**base, key: value}, file="c.yaml")
+        assert str(error.value).startswith(f"c.yaml: {key}: expected a folder apart from raw_dir 'raw'")
+        assert relation in str(error.value)
+
+
+def test_the_config_error_names_the_file_given_on_the_command_line(tmp_path):
+    from tests.support.workflow import snakemake
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text("subjects: [X01]\n")
+    (tmp_path / "mine.yaml").write_text("processed_dir: raw\n")
+    (tmp_path / "raw").mkdir()
+    before = tree_digest(tmp_path / "raw")
+    result = snakemake(tmp_path, "-n", "--configfile", tmp_path / "mine.yaml")
+    assert result.returncode != 0
+    errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
+    assert errors == [f"error: {tmp_path / 'mine.yaml'}: processed_dir: expected a folder apart from raw_dir 'raw' (recordings "
+                      "are never written to), got 'raw', which is it"], result.stderr
+    assert tree_digest(tmp_path / "raw") == before
+
+
+def test_a_full_disk_is_one_line_and_no_partial_file(tmp_path, monkeypatch):
+    import os
+    real_replace = os.replace
+
+    def full(src, dst):
+        raise OSError(errno.ENOSPC, "No space left on device")
+    monkeypatch.setattr(os, "replace", full)
+    target = tmp_path / "out" / "table.csv"
+    import pandas as pd
+    with pytest.raises(InputError) as error:
+        files.write_csv(target, pd.DataFrame({"a": [1.0, 2.0]}))
+    monkeypatch.setattr(os, "replace", real_replace)
+    assert str(error.value) == f"{target}: file: expected space to write it, got no space left on device"
+    assert not target.exists() and not [p for p in target.parent.iterdir()]

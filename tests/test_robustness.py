@@ -178,19 +178,22 @@ def test_impossible_body_mass_in_subject_yaml(subject, tmp_path, capsys, mass, f
     assert "subject.yaml: anthropometry.body_mass_kg: " + fragment in err
 
 
-def test_a_landing_peak_beyond_20_body_weights_stops_the_summary(subject, tmp_path, capsys):
-    # 40 kg typed for a 70 kg subject: 9.8 kN is 25 BW of 40 kg
+def test_a_landing_peak_beyond_12_body_weights_is_kept_with_a_warning_in_the_table(subject, tmp_path, capsys):
+    # 40 kg typed for a 70 kg subject: 9.8 kN is 25 BW of 40 kg, unusual but physical
     edit_subject(subject, lambda d: d["anthropometry"].update(body_mass_kg=40.0))
     built = [build_forces(capsys, subject, "land01", tmp_path), build_forces(capsys, subject, "stand01", tmp_path)]
     status, _, err = body_mass(capsys, subject, built, tmp_path)
     assert status == 0 and err.startswith("warning: ")                 # the disagreement is seen
     (table, events), _ = built
-    line = one_line_error(capsys, "landing-summary", "--trials", "land01", "--body-mass", tmp_path / "body_mass.json",
-                          "--forces", table, "--events", events, "--table", tmp_path / "landings.csv",
-                          "--grf", tmp_path / "grf.csv", "--figure", tmp_path / "landing.png")
-    assert "land01_f_1.tsv: peak vertical force of land01 with the 40.0 kg body mass (subject): " \
-           "expected a peak vertical force of 1-20 body weights (is the body mass too small" in line
-    assert not (tmp_path / "landings.csv").exists()
+    status, _, err = cli(capsys, "landing-summary", "--trials", "land01", "--body-mass", tmp_path / "body_mass.json",
+                         "--forces", table, "--events", events, "--table", tmp_path / "landings.csv",
+                         "--grf", tmp_path / "grf.csv", "--figure", tmp_path / "landing.png")
+    lines = err.strip().splitlines()
+    assert status == 0 and len(lines) == 1, err
+    assert lines[0].startswith("warning: ") and "land01_f_1.tsv: peak vertical force of land01 with the 40.0 kg " \
+        "body mass (subject): " in lines[0] and "above the 12 BW" in lines[0]
+    row = pd.read_csv(tmp_path / "landings.csv").iloc[0]
+    assert row["peak_vertical_bw"] > 12 and "above the 12 BW" in row["warnings"]
 
 
 def test_body_mass_disagreement_is_one_warning_line_during_the_run(subject, tmp_path, capsys):

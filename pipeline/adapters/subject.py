@@ -6,6 +6,7 @@ one :class:`~pipeline.errors.InputError` line naming the file and the key.
 from __future__ import annotations
 
 import math
+import re
 from pathlib import Path
 
 import jsonschema
@@ -141,6 +142,8 @@ def load_subject(path) -> dict:
     document = validate(read_yaml(path), schema_name="subject", file=path)
     if document["subject"] != path.parent.name:
         raise InputError(path, "subject", f"the folder name '{path.parent.name}'", document["subject"])
+    for trial in document.get("trials", {}):
+        check_name(trial, file=path, field=f"trials.{trial}")
     check_trial_files(path, document)
     return document
 
@@ -149,9 +152,26 @@ def load_config(path) -> dict:
     return validate(read_yaml(path), schema_name="config", file=path)
 
 
-def check_output_dirs(config: dict, *, file) -> None:
-    """The processed and reports folders (logs live in the processed one) neither
-    are, contain nor lie inside the raw folder: no stage may write under raw/."""
+# Snakemake takes a wildcard value that ends in one run repeated 20 times or more
+# for a rule feeding itself (snakemake.io.PeriodicityDetector, min_repeat=20)
+_PERIODIC = re.compile(r"(.+)\1{19,}$")
+
+
+def check_name(name, *, file, field) -> None:
+    """A subject or trial name Snakemake can use as a wildcard value."""
+    found = _PERIODIC.search(str(name))
+    if found:
+        raise InputError(file, field, "a name that does not end in one run of characters repeated 20 times or "
+                         "more (Snakemake reads it as a rule that feeds itself)",
+                         f"'{name}' ('{found.group(1)}' x {len(found.group(0)) // len(found.group(1))})")
+
+
+def check_workflow_config(config: dict, *, file) -> None:
+    """The subject names are usable wildcard values; the processed and reports
+    folders (logs live in the processed one) neither are, contain nor lie inside
+    the raw folder: no stage may write under raw/."""
+    for index, name in enumerate(config.get("subjects") or []):
+        check_name(name, file=file, field=f"subjects.{index}")
     raw = Path(config["raw_dir"]).resolve()
     for key in ("processed_dir", "reports_dir"):
         folder = Path(config[key]).resolve()
@@ -159,3 +179,27 @@ def check_output_dirs(config: dict, *, file) -> None:
             relation = ("is" if folder == raw else "lies inside" if folder.is_relative_to(raw) else "contains")
             raise InputError(file, key, f"a folder apart from raw_dir '{config['raw_dir']}' (recordings are "
                              f"never written to)", f"'{config[key]}', which {relation} it")
+
+
+def config_origin(field: str, *, configfiles, command_line_files=(), command_line_values=None) -> str:
+    """The config file (or ``--config``) whose value of ``field`` (dotted) is the
+    one in effect, for an error to name: Snakemake applies ``--config`` values
+    last, ``--configfile`` files over the workflow's own (a later one winning)."""
+    keys = [part for part in str(field).split(".") if part and part != "<top level>"]
+
+    def holds(document):
+        for key in keys[:1]:
+            if not isinstance(document, dict) or key not in document:
+                return False
+        return bool(keys)
+
+    if command_line_values and holds(command_line_values):
+        return "--config"
+    ordered = [*reversed(list(command_line_files)), *[f for f in configfiles if f not in command_line_files]]
+    for name in ordered:
+        try:
+            if holds(read_yaml(name)):
+                return str(name)
+        except InputError:
+            return str(name)
+    return str(ordered[0]) if ordered else "config"

@@ -8,7 +8,7 @@ import pandas as pd
 
 from pipeline import forces as plate_forces
 from pipeline import plausibility
-from pipeline.errors import InputError
+from pipeline.errors import InputError, warn
 from pipeline.adapters import files
 from pipeline.landing_plot import landing_figure
 
@@ -43,16 +43,18 @@ def landing_summary(*, trials, body_mass, forces, events, landing, table, grf, f
         summary = plate_forces.landing_summary(frame["vertical_n"].to_numpy(), time_s=frame["time_s"].to_numpy(),
                                                contact=_contact(event), body_mass_kg=mass_kg,
                                                gravity_m_per_s2=gravity)
+        field = f"peak vertical force of {trial} with the {mass_kg:.1f} kg body mass ({mass['source']})"
         try:
-            plausibility.check_landing_peak(summary["peak_vertical_bw"], field=(
-                f"peak vertical force of {trial} with the {mass_kg:.1f} kg body mass ({mass['source']})"))
+            unusual = plausibility.check_landing_peak(summary["peak_vertical_bw"], field=field)
         except InputError as error:
             raise error.with_file(event["source"]) from None
+        if unusual:
+            warn(event["source"], field, unusual)
         row = {"trial": trial, "touchdown_s": summary["touchdown_s"], "liftoff_s": summary["liftoff_s"],
                "peak_vertical_n": summary["peak_vertical_n"], "peak_vertical_bw": summary["peak_vertical_bw"],
                "time_to_peak_ms": 1e3 * summary["time_to_peak_s"],
                "loading_rate_bw_per_s": summary["loading_rate_bw_per_s"], "body_mass_kg": mass_kg,
-               "body_mass_source": mass["source"]}
+               "body_mass_source": mass["source"], "warnings": unusual or ""}
         result = files.read_json(kinematics[trial]) if trial in kinematics else None
         # horizontal force signed along the subject's forward direction when the kinematics found it
         forward = result["sagittal_frame"]["forward_lab"] if result else None

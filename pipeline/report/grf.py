@@ -78,6 +78,11 @@ def add(doc, subject: SubjectData, run) -> list:
         doc.notice("this subject has no landing trials with force-plate recordings, so there is no ground reaction "
                    "force to fit.")
         return ["GRF fit: no landing with force recordings"]
+    notes = ([f"{row.trial}: {row.warnings}" for row in subject.landings.itertuples(index=False)
+              if isinstance(getattr(row, "warnings", ""), str) and row.warnings]
+             if subject.landings is not None else [])
+    if notes:
+        doc.notice("unusual landing peaks, kept: " + "; ".join(notes), label="Unusual")
     fit = subject.fit
     weight = fit.body_weight_n() if fit is not None else None
     has_models = fit is not None and weight and any(k[1] == "wobbling" for k in fit.simulations)

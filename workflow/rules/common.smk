@@ -5,7 +5,7 @@ from pathlib import Path
 
 from snakemake.utils import validate
 
-from pipeline.adapters.subject import check_output_dirs, load_subject, validate as validate_document
+from pipeline.adapters.subject import check_workflow_config, config_origin, load_subject, validate as validate_document
 from pipeline.errors import InputError
 from pipeline.inertia.estimates import missing_inputs as missing_inertia_inputs
 
@@ -16,15 +16,19 @@ def _stop(error):
     sys.exit(2)
 
 
+def _config_error(error):
+    """The error naming the config file (or --config) that set the offending key."""
+    return error.with_file(config_origin(error.field, configfiles=workflow.configfiles,
+                                         command_line_files=workflow.overwrite_configfiles or (),
+                                         command_line_values=dict(workflow.config_settings.config)))
+
+
 try:
-    validate_document(config, schema_name="config", file=(workflow.configfiles or ["config"])[-1])
+    validate_document(config, schema_name="config", file="config")
+    validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
+    check_workflow_config(config, file="config")
 except InputError as error:
-    _stop(error)
-validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
-try:
-    check_output_dirs(config, file=(workflow.configfiles or ["config"])[-1])
-except InputError as error:
-    _stop(error)
+    _stop(_config_error(error))
 
 RAW = Path(config["raw_dir"])
 OUT = Path(config["processed_dir"])

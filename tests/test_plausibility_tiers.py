@@ -1,0 +1,83 @@
+"""The plausibility gates' two tiers, each bound tested on both sides: a value that
+cannot be physical stops with one line naming the field and the expectation; an
+unusual but physical one is returned as a warning text, never refused."""
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from pipeline import plausibility
+from pipeline.errors import InputError
+
+LOW, HIGH = plausibility.LANDING_PEAK_RANGE_BW
+UNUSUAL = plausibility.LANDING_PEAK_UNUSUAL_BW
+
+
+@pytest.mark.parametrize("peak_bw", [LOW, 0.5, HIGH * 1.001, 250.0, float("nan"), float("inf")])
+def test_an_impossible_landing_peak_stops_with_one_line(peak_bw):
+    with pytest.raises(InputError) as error:
+        plausibility.check_landing_peak(peak_bw, field="peak vertical force of DJ1")
+    message = str(error.value)
+    assert "peak vertical force of DJ1: expected a peak vertical force of 1-100 body weights" in message
+    assert "\n" not in message
+
+
+@pytest.mark.parametrize("peak_bw", [LOW * 1.001, 4.08, 4.33, UNUSUAL])
+def test_a_usual_landing_peak_passes_silently(peak_bw):
+    assert plausibility.check_landing_peak(peak_bw, field="peak") is None
+
+
+@pytest.mark.parametrize("peak_bw", [UNUSUAL * 1.001, 21.4, 40.5, HIGH])
+def test_an_unusual_landing_peak_is_a_warning_not_a_refusal(peak_bw):
+    # 21.4 BW: a held-out heel-first landing with heel-pad bottoming; 40.5 BW: the seed's rigid model
+    text = plausibility.check_landing_peak(peak_bw, field="peak")
+    assert text is not None and "above the 12 BW" in text and "kept" in text
+
+
+def test_the_bounds_are_ordered_as_physics_requires():
+    # a landing must remove downward momentum: the peak exceeds 1 BW; the warning tier sits inside the stop tier
+    assert LOW == 1.0 and LOW < UNUSUAL < HIGH
+
+
+def _plates(vertical_n, rate_hz=1000.0, up=2):
+    from pipeline.recording import ForcePlate, ForcePlates
+
+    n = len(vertical_n)
+    force = np.zeros((n, 3))
+    force[:, up] = vertical_n
+    plate = ForcePlate(name="P1", force_n=force, moment_nm=np.zeros((n, 3)), cop_m=np.zeros((n, 3)),
+                       free_moment_nm=np.zeros(n))
+    return ForcePlates(time_s=np.arange(n) / rate_hz, plates=(plate,), vertical_axis=up)
+
+
+def _landing(n=1000, peak_n=3000.0, at=400, rise=20):
+    """A smooth impact peak on 700 N of standing, zero before ``at`` (1 kHz samples)."""
+    t = np.arange(n, dtype=float)
+    return np.where(t >= at, peak_n * np.exp(-0.5 * ((t - at - rise) / (rise / 2.0)) ** 2) + 700.0, 0.0)
+
+
+def test_a_flat_top_of_5_ms_stops_and_4_ms_passes():
+    force = _landing()
+    top = int(np.argmax(force))
+    held_5 = force.copy()
+    held_5[top:top + 6] = force[top]          # 6 equal samples at 1 kHz: held for 5 ms
+    with pytest.raises(InputError, match="P1 fz: expected a force that never holds its extreme value for 5 ms"):
+        plausibility.check_saturation(_plates(held_5), min_load_n=50.0)
+    held_4 = force.copy()
+    held_4[top:top + 4] = force[top]          # held for 3 ms
+    plausibility.check_saturation(_plates(held_4), min_load_n=50.0)
+
+
+def test_a_landing_rise_of_150_ms_passes_and_a_slower_one_stops():
+    rate = 1000.0
+    time_s = np.arange(1000) / rate
+    for rise_ms, stops in ((150, False), (151, True)):
+        vertical = np.zeros(1000)
+        vertical[100:] = np.minimum(1.0, (np.arange(900)) / (2 * rise_ms)) * 2000.0
+        peak = int(np.argmax(vertical))
+        if stops:
+            with pytest.raises(InputError, match="vertical force: expected a landing's rise"):
+                plausibility.check_landing_rise(vertical, time_s, touchdown_index=100, peak_index=peak)
+        else:
+            assert plausibility.check_landing_rise(vertical, time_s, touchdown_index=100, peak_index=peak) \
+                == pytest.approx(rise_ms / 1e3)
