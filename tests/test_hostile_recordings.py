@@ -254,3 +254,28 @@ def test_a_full_disk_is_one_line_and_no_partial_file(tmp_path, monkeypatch):
     monkeypatch.setattr(os, "replace", real_replace)
     assert str(error.value) == f"{target}: file: expected space to write it, got no space left on device"
     assert not target.exists() and not [p for p in target.parent.iterdir()]
+
+
+# ---------------------------------------------------------------- one recording, two trials
+
+@pytest.mark.parametrize("copy", [False, True])
+def test_one_recording_named_by_two_trials_stops(opencap, copy):
+    from pipeline.adapters.subject import load_subject
+    if copy:
+        shutil.copy(opencap / "DJ1_forces.mot", opencap / "DJ3_forces.mot")
+    name = "DJ3_forces.mot" if copy else "DJ1_forces.mot"
+    edit_yaml(opencap / "subject.yaml", lambda d: d["trials"]["DJ2"].update(forces=name))
+    with pytest.raises(InputError) as error:
+        load_subject(opencap / "subject.yaml")
+    message = str(error.value)
+    assert message.startswith(f"{opencap / 'subject.yaml'}: trials.DJ2.forces: expected a recording of its own")
+    assert ("a byte-for-byte copy of 'DJ1_forces.mot'" if copy else "the same file") in message
+    assert "of trial DJ1 (sha256 " in message
+
+
+def test_a_trial_whose_markers_and_forces_share_one_file_is_not_a_duplicate(opencap):
+    # one C3D per take carries both: the same file under two keys of one trial is fine
+    from pipeline.adapters.subject import check_distinct_recordings
+    check_distinct_recordings(opencap / "subject.yaml",
+                              {"trials": {"T1": {"markers": "DJ1.trc", "forces": "DJ1.trc"},
+                                          "T2": {"markers": "DJ2.trc", "forces": "DJ2.trc"}}})

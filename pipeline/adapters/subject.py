@@ -11,6 +11,7 @@ from pathlib import Path
 
 import jsonschema
 
+from pipeline.adapters import files
 from pipeline.adapters.files import read_yaml
 from pipeline.errors import InputError
 
@@ -135,6 +136,31 @@ def check_trial_files(path, document) -> None:
                                      f"{name!r}, a link to {target}")
 
 
+def check_distinct_recordings(path, document) -> None:
+    """No two trials name the same recording (a file, or a copy of it byte for byte):
+    two takes of a movement never agree to the last bit, and a trial held out to
+    test a fit on its own data would report the fit's own error."""
+    folder = Path(path).parent
+    seen = {}                    # (key, size) -> [(trial, name)]
+    for trial, entry in document.get("trials", {}).items():
+        for key in FILE_KEYS:
+            value = entry.get(key, [])
+            for name in [value] if isinstance(value, str) else list(value):
+                seen.setdefault((key, (folder / name).stat().st_size), []).append((trial, name))
+    for (key, _), named in seen.items():
+        if len({trial for trial, _ in named}) < 2:
+            continue             # only files of equal size can be equal: hash just those
+        by_digest = {}
+        for trial, name in named:
+            digest = files.sha256_of(folder / name)
+            earlier = by_digest.setdefault(digest, (trial, name))
+            if earlier[0] != trial:
+                same = "the same file" if earlier[1] == name else f"a byte-for-byte copy of {earlier[1]!r}"
+                raise InputError(path, f"trials.{trial}.{key}", f"a recording of its own (each trial is a "
+                                 f"separate take)", f"{name!r}, {same} of trial {earlier[0]} (sha256 "
+                                 f"{digest[:12]})")
+
+
 def load_subject(path) -> dict:
     """The validated subject document; its ``subject`` must match the folder
     name, and every file it names must be in the folder (:func:`check_trial_files`)."""
@@ -145,6 +171,7 @@ def load_subject(path) -> dict:
     for trial in document.get("trials", {}):
         check_name(trial, file=path, field=f"trials.{trial}")
     check_trial_files(path, document)
+    check_distinct_recordings(path, document)
     return document
 
 
