@@ -296,3 +296,105 @@ def check_vertical_axis(plates, /) -> None:
                          f"declared; set lab.vertical_axis in subject.yaml)",
                          f"at most {peaks[up]:.4g} N along {'xyz'[up]} but {peaks[largest]:.4g} N along "
                          f"{'xyz'[largest]}")
+
+
+# The markers' and the plate's clocks agree at touchdown: the lowest foot landmark
+# (toe or heel) reaches its contact height within this time of the plate's
+# touchdown [s]. Stop beyond the first bound, warn beyond the second. ESTIMATES:
+# on OpenCap's 100 Hz drop jumps and the synthetic S01 (240 Hz) the foot arrives
+# 0-10 ms after the plate's threshold crossing (one marker frame plus its last
+# 2 cm at 3-4 m/s); 50 ms puts the foot 15-20 cm in the air while the plate
+# carries the landing, which no landing can do.
+SYNC_STOP_S = 0.050
+SYNC_WARN_S = 0.020
+# "Reached its contact height": within this of its median height over the contact [m].
+SYNC_ARRIVAL_M = 0.02
+# The ankle joint centre lies over the rear of the foot: its projection on the
+# heel-to-toe line, as a fraction from the heel, is 0.26-0.38 on OpenCap's drop
+# jumps and 0.22-0.30 on S01; the talus sits on the calcaneus, in the rear third
+# of the foot. Above one half the toe and heel labels are swapped. ESTIMATE.
+ANKLE_MAX_FRACTION_FROM_HEEL = 0.5
+
+
+def foot_arrival_offset_s(low_foot_m, time_s, /, *, touchdown_s: float, contact_end_s: float) -> float | None:
+    """Time [s] from the plate's touchdown to the lowest foot landmark's arrival at
+    its contact height (within ``SYNC_ARRIVAL_M`` of its median over the contact),
+    searched from the last sample above it before the contact; None when the
+    markers do not show the foot coming down (no flight, or too few samples)."""
+    low = np.asarray(low_foot_m, dtype=float)
+    t = np.asarray(time_s, dtype=float)
+    contact = (t >= touchdown_s) & (t <= contact_end_s) & np.isfinite(low)
+    if contact.sum() < 3:
+        return None
+    level = float(np.median(low[contact])) + SYNC_ARRIVAL_M
+    # the flight: the last sample above the level that is not later than the contact's end
+    above = np.flatnonzero((low > level) & (t <= contact_end_s))
+    if len(above) == 0:
+        return None
+    # the foot's last descent: the last run above the level that ends before the contact settles
+    before = above[t[above] <= touchdown_s + SYNC_STOP_S * 4]
+    if len(before) == 0 or before[-1] + 1 >= len(t) or not np.isfinite(low[before[-1] + 1]):
+        return None
+    i = before[-1]
+    fraction = (low[i] - level) / (low[i] - low[i + 1]) if low[i] != low[i + 1] else 0.0
+    return float(t[i] + fraction * (t[i + 1] - t[i]) - touchdown_s)
+
+
+def check_marker_force_sync(offset_s, /, *, field: str) -> str | None:
+    """Stops when the foot arrives more than ``SYNC_STOP_S`` from the plate's
+    touchdown; returns a warning text beyond ``SYNC_WARN_S``, else None."""
+    if offset_s is None or abs(offset_s) <= SYNC_WARN_S:
+        return None
+    which = "after" if offset_s > 0 else "before"
+    if abs(offset_s) > SYNC_STOP_S:
+        raise InputError(None, field, f"the foot reaching the ground within {SYNC_STOP_S * 1e3:g} ms of the "
+                         "plate's touchdown (marker and force clocks in step; a later foot is in the air while "
+                         "the plate carries the landing)",
+                         f"the lowest foot landmark arriving {abs(offset_s) * 1e3:.0f} ms {which} it")
+    return (f"the lowest foot landmark arrives {abs(offset_s) * 1e3:.0f} ms {which} the plate's touchdown (more "
+            f"than {SYNC_WARN_S * 1e3:g} ms): marker and force clocks may be out of step; touchdown angles and "
+            "velocities carry the offset")
+
+
+def check_foot_labels(heel_x_m, toe_x_m, ankle_x_m, /) -> float | None:
+    """Median position of the ankle along heel -> toe (0 heel, 1 toe), if at most
+    ``ANKLE_MAX_FRACTION_FROM_HEEL``; an InputError if over the front of the foot."""
+    heel, toe, ankle = (np.asarray(v, dtype=float) for v in (heel_x_m, toe_x_m, ankle_x_m))
+    length = toe - heel
+    fine = np.isfinite(length) & np.isfinite(ankle) & (np.abs(length) > 1e-3)
+    if not fine.any():
+        return None
+    fraction = float(np.median((ankle[fine] - heel[fine]) / length[fine]))
+    if fraction > ANKLE_MAX_FRACTION_FROM_HEEL:
+        raise InputError(None, "landmarks.toe and landmarks.heel", "the ankle over the rear half of the foot "
+                         f"(at most {ANKLE_MAX_FRACTION_FROM_HEEL:g} of the way from heel to toe; are the toe "
+                         "and heel labels swapped?)", f"the ankle at {fraction:.2f} of the way")
+    return fraction
+
+
+# The ground is the only horizontal force on a landing body (air drag on a 3 m/s
+# body is under 1 % of its weight), so the plate's horizontal impulse over the
+# contact, divided by the body mass, equals the body's change of horizontal
+# velocity. The hip landmark stands in for the centre of mass: on OpenCap's drop
+# jumps the two agree within 0.06 m/s of a 1.1-1.3 m/s change (hip and shoulder
+# differ by up to 0.17 m/s). A mismatch beyond both bounds below is a plate whose
+# horizontal axes are turned against the markers' (plate corners in the wrong
+# order, a mirrored or rotated lab frame). ESTIMATES.
+HORIZONTAL_IMPULSE_TOLERANCE_M_PER_S = 0.5
+HORIZONTAL_IMPULSE_TOLERANCE_FRACTION = 0.5
+
+
+def check_horizontal_impulse(impulse_per_kg, hip_change_m_per_s, /, *, field: str, axes: str) -> None:
+    """The plate's horizontal impulse per kg [m/s] (2-vector, lab) matches the hip's
+    horizontal velocity change [m/s] within the bounds above."""
+    impulse, change = np.asarray(impulse_per_kg, dtype=float), np.asarray(hip_change_m_per_s, dtype=float)
+    if not (np.all(np.isfinite(impulse)) and np.all(np.isfinite(change))):
+        return
+    miss = float(np.linalg.norm(impulse - change))
+    bound = max(HORIZONTAL_IMPULSE_TOLERANCE_M_PER_S, HORIZONTAL_IMPULSE_TOLERANCE_FRACTION * np.linalg.norm(change))
+    if miss > bound:
+        shown = lambda v: "(" + ", ".join(f"{x:+.2f}" for x in v) + f") m/s along ({axes})"  # noqa: E731
+        raise InputError(None, field, "a horizontal impulse per kg over the contact equal to the body's change of "
+                         f"horizontal velocity within {bound:.2g} m/s (the ground is the only horizontal force: plate "
+                         "axes turned against the markers', e.g. plate corners in the wrong order?)",
+                         f"{shown(impulse)} from the plate, {shown(change)} at the hip")

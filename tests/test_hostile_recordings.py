@@ -279,3 +279,113 @@ def test_a_trial_whose_markers_and_forces_share_one_file_is_not_a_duplicate(open
     check_distinct_recordings(opencap / "subject.yaml",
                               {"trials": {"T1": {"markers": "DJ1.trc", "forces": "DJ1.trc"},
                                           "T2": {"markers": "DJ2.trc", "forces": "DJ2.trc"}}})
+
+
+# ---------------------------------------------------------------- clocks and orientation (markers with forces)
+
+def run_kinematics(capsys, folder, trial, out, *, expect_error=True):
+    """The force steps, then markers and kinematics, for one trial; as run_forces."""
+    run_forces(capsys, folder, trial, out, expect_error=False)
+    d = out / trial
+    raw_before = tree_digest(folder)
+    status, _, err = cli(capsys, "ingest-markers", "--subject", folder / "subject.yaml", "--trial", trial,
+                         "--out", d / "markers_raw.csv", "--meta", d / "markers_raw.json")
+    assert status == 0, err
+    status, _, err = cli(capsys, "markers", "--table", d / "markers_raw.csv", "--meta", d / "markers_raw.json",
+                         "--cutoff-search-hz", "2", "30", "--out", d / "markers.csv",
+                         "--filled-out", d / "markers_filled.csv", "--quality", d / "quality.json",
+                         "--residuals", d / "residuals.csv")
+    assert status == 0, err
+    status, _, err = cli(capsys, "kinematics", "--subject", folder / "subject.yaml", "--markers", d / "markers.csv",
+                         "--filled-markers", d / "markers_filled.csv", "--meta", d / "markers_raw.json",
+                         "--events", d / "events.json", "--forces", d / "forces.csv",
+                         "--angles", d / "angles.csv", "--landing", d / "landing_kinematics.json")
+    assert tree_digest(folder) == raw_before, "a stage changed raw/"
+    if expect_error:
+        lines = [line for line in err.strip().splitlines() if not line.startswith("note: ")]
+        assert status == 2 and len(lines) == 1 and lines[0].startswith("error: "), err
+        assert not (d / "angles.csv").exists() and not (d / "landing_kinematics.json").exists()
+        return lines[0]
+    assert status == 0, err
+    return err
+
+
+def test_the_real_drop_jump_passes_the_clock_and_orientation_checks_unwarned(opencap, tmp_path, capsys):
+    err = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
+    assert "warning" not in err
+    result = files.read_json(tmp_path / "processed" / "DJ1" / "landing_kinematics.json")
+    assert result["angles_touchdown_deg"]["knee"] == pytest.approx(21.6, abs=0.5)   # the reference value
+
+
+@pytest.mark.parametrize("force_shift_s, which", [(-0.1, "after"), (0.1, "before")])
+def test_marker_and_force_clocks_100_ms_apart_stop(opencap, tmp_path, capsys, force_shift_s, which):
+    # shifting the force clock by -100 ms is the markers running 100 ms late
+    rewrite_mot(opencap / "DJ1_forces.mot", lambda t: t.__setitem__("time", t["time"] + force_shift_s))
+    line = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "DJ1.trc: touchdown (plate " in line and "expected the foot reaching the ground within 50 ms" in line
+    assert f"ms {which} it" in line
+
+
+def test_clocks_30_ms_apart_are_kept_with_a_warning(opencap, tmp_path, capsys):
+    rewrite_mot(opencap / "DJ1_forces.mot", lambda t: t.__setitem__("time", t["time"] - 0.03))
+    err = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
+    warnings = [line for line in err.splitlines() if line.startswith("warning: ")]
+    assert len(warnings) == 1 and "DJ1.trc: touchdown" in warnings[0] and "ms after the plate's touchdown" in warnings[0]
+
+
+def test_toe_and_heel_labels_swapped_stop(opencap, tmp_path, capsys):
+    def swap(d):
+        d["landmarks"]["toe"], d["landmarks"]["heel"] = d["landmarks"]["heel"], d["landmarks"]["toe"]
+    edit_yaml(opencap / "subject.yaml", swap)
+    line = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "subject.yaml: landmarks.toe and landmarks.heel: expected the ankle over the rear half of the foot" in line
+
+
+def test_a_forward_axis_against_the_feet_stops(opencap, tmp_path, capsys):
+    edit_yaml(opencap / "subject.yaml", lambda d: d["lab"].update(forward_axis="-x"))
+    line = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "subject.yaml: lab.forward_axis: expected the direction the feet point" in line and "'-x'" in line
+
+
+def test_the_forward_axis_the_feet_point_along_passes(opencap, tmp_path, capsys):
+    edit_yaml(opencap / "subject.yaml", lambda d: d["lab"].update(forward_axis="+x"))
+    err = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
+    assert "warning" not in err
+
+
+def run_body_mass(capsys, folder, out, trials=("DJ1", "DJ2")):
+    d = [out / t for t in trials]
+    return cli(capsys, "body-mass", "--subject", folder / "subject.yaml",
+               "--forces", *[x / "forces.csv" for x in d], "--events", *[x / "events.json" for x in d],
+               "--markers", *[x / "markers.csv" for x in d], "--out", out / "body_mass.json")
+
+
+def turn_horizontal(turn):
+    """Both plates' horizontal forces turned in the floor plane, as wrong plate corners do."""
+    def change(table):
+        for plate in ("R", "L"):
+            vx, vz = table[f"{plate}_ground_force_vx"].copy(), table[f"{plate}_ground_force_vz"].copy()
+            table[f"{plate}_ground_force_vx"], table[f"{plate}_ground_force_vz"] = turn(vx, vz)
+    return change
+
+
+@pytest.mark.parametrize("turn", [lambda x, z: (-x, -z), lambda x, z: (z, -x)], ids=["reversed", "quarter-turn"])
+def test_plate_axes_turned_against_the_markers_stop_at_the_momentum_check(opencap, tmp_path, capsys, turn):
+    rewrite_mot(opencap / "DJ1_forces.mot", turn_horizontal(turn))
+    out = tmp_path / "processed"
+    for trial in ("DJ1", "DJ2"):
+        run_kinematics(capsys, opencap, trial, out, expect_error=False)
+    status, _, err = run_body_mass(capsys, opencap, out)
+    lines = err.strip().splitlines()
+    assert status == 2 and len(lines) == 1, err
+    assert "DJ1_forces.mot: horizontal force with the 82.3 kg body mass: expected a horizontal impulse per kg" in lines[0]
+    assert not (out / "body_mass.json").exists()
+
+
+def test_the_real_drop_jumps_pass_the_momentum_check(opencap, tmp_path, capsys):
+    out = tmp_path / "processed"
+    for trial in ("DJ1", "DJ2"):
+        run_kinematics(capsys, opencap, trial, out, expect_error=False)
+    status, _, err = run_body_mass(capsys, opencap, out)
+    assert status == 0 and "warning" not in err, err
+    assert files.read_json(out / "body_mass.json")["body_mass_kg"] == pytest.approx(82.3, abs=0.1)

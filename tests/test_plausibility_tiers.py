@@ -81,3 +81,52 @@ def test_a_landing_rise_of_150_ms_passes_and_a_slower_one_stops():
         else:
             assert plausibility.check_landing_rise(vertical, time_s, touchdown_index=100, peak_index=peak) \
                 == pytest.approx(rise_ms / 1e3)
+
+
+@pytest.mark.parametrize("offset_s, outcome", [
+    (None, "pass"), (0.0, "pass"), (0.020, "pass"), (-0.020, "pass"),
+    (0.021, "warn"), (-0.050, "warn"), (0.050, "warn"), (0.051, "stop"), (-0.1, "stop")])
+def test_marker_force_sync_bounds_on_both_sides(offset_s, outcome):
+    if outcome == "stop":
+        with pytest.raises(InputError, match="touchdown: expected the foot reaching the ground within 50 ms"):
+            plausibility.check_marker_force_sync(offset_s, field="touchdown")
+        return
+    text = plausibility.check_marker_force_sync(offset_s, field="touchdown")
+    assert (text is None) == (outcome == "pass")
+
+
+def test_foot_arrival_is_found_from_a_falling_foot():
+    # a foot falling at 3 m/s reaches its resting height 0.0 m at 1.000 s; touchdown on the plate at 0.990 s
+    t = np.arange(0.0, 2.0, 0.01)
+    height = np.where(t < 1.0, 3.0 * (1.0 - t), 0.0)
+    offset = plausibility.foot_arrival_offset_s(height, t, touchdown_s=0.990, contact_end_s=2.0)
+    # the foot passes 2 cm (the arrival height) 6.7 ms before it rests: 1.0 - 0.02 / 3 - 0.990
+    assert offset == pytest.approx(1.0 - 0.02 / 3.0 - 0.990, abs=1e-9)
+
+
+@pytest.mark.parametrize("ankle_x, stops", [(0.05, False), (0.125, False), (0.126, True), (0.20, True)])
+def test_the_ankle_over_the_front_half_of_the_foot_stops(ankle_x, stops):
+    heel, toe = np.zeros(5), np.full(5, 0.25)          # a 25 cm foot; the ankle's fraction is ankle_x / 0.25
+    if stops:
+        with pytest.raises(InputError, match="landmarks.toe and landmarks.heel: expected the ankle over the rear half"):
+            plausibility.check_foot_labels(heel, toe, np.full(5, ankle_x))
+    else:
+        assert plausibility.check_foot_labels(heel, toe, np.full(5, ankle_x)) == pytest.approx(ankle_x / 0.25)
+
+
+@pytest.mark.parametrize("impulse, stops", [
+    ((-1.2, 0.0), False), ((-0.7, 0.0), False), ((-1.2 + 0.6, 0.0), False),   # within 0.6 m/s (half of 1.2)
+    ((-0.59, 0.0), True), ((0.0, -1.2), True), ((1.2, 0.0), True)])
+def test_horizontal_impulse_against_the_hip_bounds_on_both_sides(impulse, stops):
+    change = (-1.2, 0.0)        # the hip's horizontal velocity change [m/s]
+    if stops:
+        with pytest.raises(InputError, match="horizontal force: expected a horizontal impulse per kg"):
+            plausibility.check_horizontal_impulse(impulse, change, field="horizontal force", axes="x, z")
+    else:
+        plausibility.check_horizontal_impulse(impulse, change, field="horizontal force", axes="x, z")
+
+
+def test_a_landing_without_horizontal_travel_allows_half_a_metre_per_second():
+    plausibility.check_horizontal_impulse((0.5, 0.0), (0.0, 0.0), field="f", axes="x, z")
+    with pytest.raises(InputError):
+        plausibility.check_horizontal_impulse((0.51, 0.0), (0.0, 0.0), field="f", axes="x, z")

@@ -151,6 +151,35 @@ def _impulse_mass(frame, event, markers, hip_labels, vertical_axis, *, gravity):
             "flight_fit_rms_m": [fits[0][1], fits[1][1]]}
 
 
+def _horizontal_momentum_check(frame, event, markers, hip_labels, *, mass_kg):
+    """The plate's horizontal impulse over the contact against the hip's horizontal
+    velocity change between the flights around it (plausibility.check_horizontal_impulse)."""
+    before, after = _flight_windows(frame, event, threshold_n=event["contact_threshold_n"])
+    if before is None or after is None:
+        return
+    up = event["vertical_axis"]
+    horizontal = [a for a in range(3) if a != up]
+    t = markers["time_s"].to_numpy()
+    hip = np.stack([markers[[f"{label}_{'xyz'[a]}_m" for label in hip_labels]].mean(axis=1).to_numpy()
+                    for a in horizontal], axis=1)
+    velocity = []
+    for start, end in (before, after):
+        inside = (t >= start) & (t <= end) & np.all(np.isfinite(hip), axis=1)
+        if inside.sum() < 3:
+            return
+        velocity.append(np.polyfit(t[inside], hip[inside], 1)[0])   # horizontal flight: constant velocity
+    time_s = frame["time_s"].to_numpy()
+    force = frame[[f"f{'xyz'[a]}_n" for a in horizontal]].to_numpy()
+    contact = (time_s >= event["touchdown_s"]) & (time_s <= event["liftoff_s"])
+    impulse = np.trapezoid(force[contact], time_s[contact], axis=0)
+    try:
+        plausibility.check_horizontal_impulse(impulse / mass_kg, velocity[1] - velocity[0],
+                                              field=f"horizontal force with the {mass_kg:.1f} kg body mass",
+                                              axes=", ".join("xyz"[a] for a in horizontal))
+    except InputError as error:
+        raise error.with_file(event["source"]) from None
+
+
 def body_mass(*, subject, forces, events, markers, tolerance_fraction, gravity, out):
     """Body mass from quiet standing, else impulse-momentum, compared with subject.yaml."""
     document = load_subject(subject)
@@ -182,6 +211,11 @@ def body_mass(*, subject, forces, events, markers, tolerance_fraction, gravity, 
                                                 tolerance_fraction=tolerance_fraction)
     except InputError as error:
         raise error.with_file(subject) from None
+    for force_path, event_path in zip(map(Path, forces), events):
+        trial, event = force_path.parent.name, files.read_json(event_path)
+        if event["touchdown_s"] is not None and trial in markers_by_trial and hip_labels:
+            _horizontal_momentum_check(files.read_csv(force_path), event, files.read_csv(markers_by_trial[trial]),
+                                       hip_labels, mass_kg=chosen.mass_kg)
     spread = (float(np.ptp([e["mass_kg"] for e in estimates]) / from_force) if len(estimates) > 1 else None)
     # a disagreement is kept (the lab may know better) but must be seen during the run
     if chosen.flagged:

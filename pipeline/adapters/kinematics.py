@@ -1,12 +1,14 @@
 """Markers per trial (gap filling, residual-analysis filter) and landing kinematics."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 
 from pipeline import markers as marker_processing
 from pipeline.adapters import files, tables
-from pipeline.errors import InputError
+from pipeline.errors import InputError, warn
 
 
 def _read_markers(table, meta):
@@ -102,6 +104,44 @@ def _first_contact(forces, frame, planar, touchdown_s, window_s):
                                    touchdown_s=touchdown_s, window_s=window_s)
 
 
+def _check_orientation(subject, document, source, frame, planar):
+    """The declared forward axis points the way the feet do (heel to toe), and the
+    ankle lies over the rear of the foot (toe and heel labels not swapped)."""
+    from pipeline import plausibility
+
+    if {"heel_x_m", "toe_x_m", "ankle_x_m"} <= set(planar):
+        try:
+            plausibility.check_foot_labels(planar["heel_x_m"], planar["toe_x_m"], planar["ankle_x_m"])
+        except InputError as error:
+            raise error.with_file(subject) from None
+    declared = document.get("lab", {}).get("forward_axis")
+    if declared is not None and {"heel_x_m", "toe_x_m"} <= set(planar):
+        along = float(np.nanmedian(planar["toe_x_m"] - planar["heel_x_m"]))
+        if along < 0:
+            raise InputError(subject, "lab.forward_axis", "the direction the feet point (heel to toe in "
+                             f"{Path(source).name})", f"'{declared}', against the feet ({-along * 100:.0f} cm "
+                             "from heel back to toe along it)")
+
+
+def _check_sync(planar, event, source):
+    """The foot reaches the ground when the plate says it does (one clock)."""
+    from pipeline import plausibility
+
+    if not {"heel_y_m", "toe_y_m"} <= set(planar) or event["touchdown_s"] is None:
+        return
+    time_s = planar["time_s"].to_numpy(dtype=float)
+    low = np.fmin(planar["heel_y_m"].to_numpy(dtype=float), planar["toe_y_m"].to_numpy(dtype=float))
+    end_s = event["liftoff_s"] if event["liftoff_s"] is not None else float(time_s[-1])
+    offset = plausibility.foot_arrival_offset_s(low, time_s, touchdown_s=event["touchdown_s"], contact_end_s=end_s)
+    field = f"touchdown (plate {event['touchdown_s']:.3f} s, {Path(event['source']).name})"
+    try:
+        unusual = plausibility.check_marker_force_sync(offset, field=field)
+    except InputError as error:
+        raise error.with_file(source) from None
+    if unusual:
+        warn(source, field, unusual)
+
+
 def landing_kinematics(*, subject, markers, filled_markers, meta, events, forces, after_touchdown_s,
                        flight_window_s, flight_angle_window_s,
                        first_contact_window_s, gravity_m_per_s2, angles, landing):
@@ -130,6 +170,8 @@ def landing_kinematics(*, subject, markers, filled_markers, meta, events, forces
                                                angle_window_s=flight_angle_window_s, gravity_m_per_s2=gravity_m_per_s2)
     except InputError as error:
         raise error.with_file(source) from None
+    _check_orientation(subject, document, source, frame, flight_planar)
+    _check_sync(flight_planar, event, source)
     contact = _first_contact(forces, frame, flight_planar, touchdown_s, first_contact_window_s)
     files.write_csv(angles, angles_table(table, planar, touchdown_s=touchdown_s))
     degrees = lambda values: {name: float(np.degrees(v)) for name, v in values.items()}  # noqa: E731
