@@ -398,3 +398,21 @@ def check_horizontal_impulse(impulse_per_kg, hip_change_m_per_s, /, *, field: st
                          f"horizontal velocity within {bound:.2g} m/s (the ground is the only horizontal force: plate "
                          "axes turned against the markers', e.g. plate corners in the wrong order?)",
                          f"{shown(impulse)} from the plate, {shown(change)} at the hip")
+
+
+# A loaded stretch of the plate before the landing found (skipped: no flight before
+# it) whose peak exceeds its median by this factor holds an impact, not quiet
+# standing: quiet standing sways by a few percent of body weight, a landing peaks
+# at 2-20 BW. ESTIMATE.
+EARLIER_IMPACT_PEAK_TO_MEDIAN = 1.5
+
+
+def earlier_impact(vertical_n, time_s, /, *, touchdown_index: int, threshold_n: float):
+    """(start [s], end [s], peak [N], median [N]) of a loaded stretch before
+    ``touchdown_index`` that holds an impact (see ``EARLIER_IMPACT_PEAK_TO_MEDIAN``), or None."""
+    vertical = np.asarray(vertical_n, dtype=float)[:touchdown_index]
+    for start, stop in finite_runs(vertical > threshold_n):
+        stretch = vertical[start:stop]
+        if stop - start >= 3 and np.max(stretch) > EARLIER_IMPACT_PEAK_TO_MEDIAN * np.median(stretch):
+            return float(time_s[start]), float(time_s[stop - 1]), float(np.max(stretch)), float(np.median(stretch))
+    return None

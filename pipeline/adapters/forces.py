@@ -71,6 +71,14 @@ def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
     except InputError as error:
         raise error.with_file(source) from None
     peak = plate_forces.contact_peak_index(vertical, contact=contact)
+    earlier = plausibility.earlier_impact(vertical, time_s, touchdown_index=contact.touchdown_index,
+                                          threshold_n=threshold_n)
+    if earlier:
+        start_s, end_s, peak_n, median_n = earlier
+        warn(source, "touchdown", f"the plate is loaded from {start_s:.3f} to {end_s:.3f} s with a peak of "
+             f"{peak_n:.0f} N ({peak_n / median_n:.1f} times its median): an impact with no flight before it, "
+             f"so not taken as the landing; the landing reported starts at {contact.touchdown_s:.3f} s after a "
+             "flight. If the subject stood on the plate before the drop, the earlier impact is the landing meant")
     try:
         plausibility.check_landing_rise(vertical, time_s, touchdown_index=contact.touchdown_index, peak_index=peak)
     except InputError as error:
