@@ -391,12 +391,17 @@ def test_the_real_drop_jumps_pass_the_momentum_check(opencap, tmp_path, capsys):
     assert files.read_json(out / "body_mass.json")["body_mass_kg"] == pytest.approx(82.3, abs=0.1)
 
 
-def test_a_subject_already_on_the_plate_gets_a_warning_naming_the_earlier_impact(opencap, tmp_path, capsys):
-    # body weight on the right plate from the start until the true touchdown: no flight before the first landing
-    def standing(table):
-        on = table["time"] < 1.49
+def standing_until(until_s):
+    """The subject's 807 N on the right plate from the record's start until ``until_s``."""
+    def change(table):
+        on = table["time"] < until_s
         table.loc[on, "R_ground_force_vy"] = table.loc[on, "R_ground_force_vy"] + 807.0
-    rewrite_mot(opencap / "DJ1_forces.mot", standing)
+    return change
+
+
+def test_a_subject_already_on_the_plate_gets_a_warning_naming_the_earlier_impact(opencap, tmp_path, capsys):
+    # standing until the true touchdown: no flight before the first landing
+    rewrite_mot(opencap / "DJ1_forces.mot", standing_until(1.49))
     err = run_forces(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
     warnings = [line for line in err.splitlines() if line.startswith("warning: ")]
     # the true landing (touchdown 1.49 s, lift-off 2.26 s) is the impact named
@@ -407,10 +412,7 @@ def test_a_subject_already_on_the_plate_gets_a_warning_naming_the_earlier_impact
 
 def test_quiet_standing_before_the_drop_is_no_warning(opencap, tmp_path, capsys):
     # the protocol that weighs the subject first: steady body weight, a flight, then the landing
-    def weighed(table):
-        on = table["time"] < 0.8
-        table.loc[on, "R_ground_force_vy"] = table.loc[on, "R_ground_force_vy"] + 807.0
-    rewrite_mot(opencap / "DJ1_forces.mot", weighed)
+    rewrite_mot(opencap / "DJ1_forces.mot", standing_until(0.8))
     err = run_forces(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
     assert "touchdown" not in err, err
     assert files.read_json(tmp_path / "processed" / "DJ1" / "events.json")["touchdown_s"] == pytest.approx(1.49, abs=0.01)
