@@ -24,6 +24,10 @@ MAX_DURATION_MS = 10_000.0
 # come on top; x3 is our ESTIMATE. Runs whose estimate exceeds the budget stop.
 BYTES_PER_OUTPUT_ROW = 2_000
 MEMORY_BUDGET_BYTES = 2 * 2 ** 30
+# Lowest output rate [Hz]: a sample every 10 ms at least, as a landing's impact
+# peak comes 5-40 ms after touchdown (1 Hz over 100 ms is a single row at
+# touchdown, where the force is 0 N). ESTIMATE.
+MIN_RATE_HZ = 100.0
 
 
 def check_run_size(duration_ms: float, rate_hz: float) -> None:
@@ -35,6 +39,9 @@ def check_run_size(duration_ms: float, rate_hz: float) -> None:
     if not (math.isfinite(rate_hz) and rate_hz > 0.0):
         raise InputError("command line", "--rate-hz", "a positive output rate [Hz]", f"{rate_hz:g} Hz")
     rows = duration_ms / 1e3 * rate_hz + 1
+    if rate_hz < MIN_RATE_HZ:
+        raise InputError("command line", "--rate-hz", f"an output rate of at least {MIN_RATE_HZ:g} Hz (a sample "
+                         "every 10 ms: the impact peak comes 5-40 ms after touchdown)", f"{rate_hz:g} Hz")
     estimate = rows * BYTES_PER_OUTPUT_ROW
     if estimate > MEMORY_BUDGET_BYTES:
         raise InputError("command line", "--rate-hz", f"at most {MEMORY_BUDGET_BYTES / 2 ** 30:g} GiB of "
@@ -87,6 +94,10 @@ def main(argv=None) -> int:
         print(f"error: {error}", file=sys.stderr)
         return 2
     write_table_atomically(result.table, args.out)
-    for flag in result.flags:
+    flags = list(result.flags)
+    if not result.table["grf_y_n"].max() > 0.0:
+        flags.append(f"no ground contact: the vertical GRF is 0 N over all {args.duration_ms:g} ms (the touchdown "
+                     "state does not bring the feet onto the ground)")
+    for flag in flags:
         print(f"flag: {flag}", file=sys.stderr)
-    return 0 if result.ok else 1
+    return 0 if not flags else 1

@@ -87,6 +87,14 @@ class ModelParameters:
         }
 
 
+# The bodies of a parameter set are parts of the body whose mass normalises the
+# GRF: their sum may exceed body_mass_kg only by rounding and by independent
+# sources (the seed's segments add up to 87.8 kg for its 85 kg subject, 3 %);
+# 25 % over is no longer the same body. ESTIMATE. A one-leg model (an impact
+# test) is lighter than the body, which is fine.
+MAX_SEGMENTS_TO_BODY_MASS = 1.25
+
+
 def parse_initial(value, path: str, *, plan: BodyPlan) -> InitialConditions:
     value = mapping(value, path)
     only_keys(value, path, _INITIAL_KEYS, required=("angles_deg", "first_contact"))
@@ -114,11 +122,21 @@ def parse_initial(value, path: str, *, plan: BodyPlan) -> InitialConditions:
             k: math.radians(number(rates.get(k, 0.0), f"{path}.angular_velocities_deg_per_s.{k}"))
             for k in skeleton},
         first_contact=tuple(first),
-        com_velocity_m_per_s=(pair(value["com_velocity_m_per_s"], f"{path}.com_velocity_m_per_s")
+        com_velocity_m_per_s=(_downward(pair(value["com_velocity_m_per_s"], f"{path}.com_velocity_m_per_s"),
+                                        f"{path}.com_velocity_m_per_s")
                               if "com_velocity_m_per_s" in given else None),
         drop_height_m=(number(value["drop_height_m"], f"{path}.drop_height_m", sign="non-negative")
                        if "drop_height_m" in given else None),
     )
+
+
+def _downward(velocity, path: str):
+    """A touchdown velocity (x forward, y up) [m/s] that moves the body down: a
+    landing whose centre of mass rises never loads the ground."""
+    if not velocity[1] < 0.0:
+        raise ParameterError(path, "a downward vertical velocity at touchdown (y < 0: a landing moves down)",
+                             f"[{velocity[0]:g}, {velocity[1]:g}]")
+    return velocity
 
 
 def _refuse_old_layout(value: Mapping) -> None:
@@ -151,10 +169,16 @@ def parse_parameters(value, /) -> ModelParameters:
               required=("gravity_m_per_s2", "body_mass_kg", "bodies", "initial", "components"))
     plan = parse_body_plan(value["bodies"], "bodies")
     components = _parse_components(value["components"], "components", plan)
+    body_mass_kg = number(value["body_mass_kg"], "body_mass_kg", sign="positive")
+    segments_kg = sum(body.mass_kg for body in plan.bodies.values())
+    if segments_kg > MAX_SEGMENTS_TO_BODY_MASS * body_mass_kg:
+        raise ParameterError("body_mass_kg", f"at least the bodies' {segments_kg:.4g} kg / "
+                             f"{MAX_SEGMENTS_TO_BODY_MASS:g} (the parts cannot outweigh the whole)",
+                             f"{body_mass_kg:g}")
     return ModelParameters(
         name=str(value.get("name", "unnamed")),
         gravity_m_per_s2=number(value["gravity_m_per_s2"], "gravity_m_per_s2", sign="non-negative"),
-        body_mass_kg=number(value["body_mass_kg"], "body_mass_kg", sign="positive"),
+        body_mass_kg=body_mass_kg,
         plan=plan,
         variants=parse_variants(value.get("variants"), "variants", plan),
         initial=parse_initial(value["initial"], "initial", plan=plan),
