@@ -118,9 +118,31 @@ def check_marker_motion(markers, labels, /) -> None:
                              f"{speed[worst]:.4g} m/s at {time_s[rows[worst]]:.4f} s")
 
 
+# A force plate's sampling rate [Hz]: lab plates sample at 100 Hz to 10 kHz
+# (OpenCap's 2 kHz, S01's 1.2 kHz), and a landing's impact lasts 20-50 ms. Below
+# this the time column is in another unit (milliseconds) or the file is not a
+# plate record. ESTIMATE.
+MIN_PLATE_RATE_HZ = 50.0
+
+
+def check_plate_rate(plates, /) -> None:
+    """The plates' time column gives at least ``MIN_PLATE_RATE_HZ``; a rate that a
+    millisecond column would explain says so."""
+    if len(plates.time_s) < 2:
+        return
+    rate_hz = 1.0 / float(np.median(np.diff(plates.time_s)))
+    if rate_hz < MIN_PLATE_RATE_HZ * (1 - 1e-9):
+        in_ms = 1e3 * rate_hz
+        hint = (f"; read as milliseconds it would be {in_ms:.6g} Hz over {plates.time_s[-1] / 1e3:.4g} s: a time "
+                "column in ms? OpenSim and this pipeline expect seconds" if in_ms >= MIN_PLATE_RATE_HZ else "")
+        raise InputError(None, "time", f"a force plate sampling rate of at least {MIN_PLATE_RATE_HZ:g} Hz with time "
+                         f"in seconds", f"{rate_hz:.4g} Hz over {plates.time_s[-1] - plates.time_s[0]:.6g} s{hint}")
+
+
 def check_plate_samples(plates, /) -> None:
     """Every force sample finite and within ``MAX_PLATE_FORCE_N``; the error names
     the plate, the channel, how many samples and where."""
+    check_plate_rate(plates)
     for plate in plates.plates:
         for axis, name in enumerate("xyz"):
             values = plate.force_n[:, axis]

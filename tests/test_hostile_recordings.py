@@ -8,6 +8,7 @@ Most cases are a copy of the real OpenCap subject with one thing changed."""
 from __future__ import annotations
 
 import errno
+import os
 import shutil
 from pathlib import Path
 
@@ -416,3 +417,40 @@ def test_quiet_standing_before_the_drop_is_no_warning(opencap, tmp_path, capsys)
     err = run_forces(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
     assert "touchdown" not in err, err
     assert files.read_json(tmp_path / "processed" / "DJ1" / "events.json")["touchdown_s"] == pytest.approx(1.49, abs=0.01)
+
+
+def test_a_force_time_column_in_milliseconds_says_so(opencap, tmp_path, capsys):
+    rewrite_mot(opencap / "DJ1_forces.mot", lambda t: t.__setitem__("time", t["time"] * 1e3))
+    line = run_forces(capsys, opencap, "DJ1", tmp_path / "processed")
+    assert "DJ1_forces.mot: time: expected a force plate sampling rate of at least 50 Hz with time in seconds" in line
+    assert "read as milliseconds it would be 2000 Hz" in line and "a time column in ms?" in line
+
+
+@pytest.mark.parametrize("rate_hz, stops", [(49.0, True), (50.0, False), (2000.0, False)])
+def test_the_plate_rate_bound_on_both_sides(rate_hz, stops):
+    from pipeline import plausibility
+    from pipeline.recording import ForcePlates
+    plates = ForcePlates(time_s=np.arange(100) / rate_hz, plates=(), vertical_axis=2)
+    if stops:
+        with pytest.raises(InputError, match="time: expected a force plate sampling rate of at least 50 Hz"):
+            plausibility.check_plate_rate(plates)
+    else:
+        plausibility.check_plate_rate(plates)
+
+
+# ---------------------------------------------------------------- inspect on what is not a recording
+
+@pytest.mark.parametrize("make, got", [
+    (lambda p: p.mkdir(), "got a folder"),
+    (lambda p: os.mkfifo(p), "got a named pipe (FIFO)"),
+    (lambda p: p.symlink_to("/dev/zero"), "got a character device, through a link to /dev/zero"),
+    (lambda p: p.symlink_to(p.parent / "gone.trc"), "got a link to"),
+    (lambda p: None, "got no such file"),
+])
+def test_inspect_names_what_the_path_is_instead_of_no_such_file(tmp_path, capsys, make, got):
+    path = tmp_path / "DJ1.trc"
+    make(path)
+    status, _, err = cli(capsys, "inspect", path)
+    lines = err.strip().splitlines()
+    assert status == 2 and len(lines) == 1 and lines[0].startswith(f"error: {path}: file: "), err
+    assert got in lines[0]

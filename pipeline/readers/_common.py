@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import hashlib
 import math
+import os
+import stat
 from collections import Counter
 from pathlib import Path
 
@@ -28,11 +30,31 @@ MOMENT_TO_NM = {"nmm": 1e-3, "n.mm": 1e-3, "n*mm": 1e-3, "n-mm": 1e-3, "ntmm": 1
                 "ncm": 1e-2, "nm": 1.0, "n.m": 1.0, "n*m": 1.0, "n-m": 1.0, "ntm": 1.0}
 
 
+def _kind(mode) -> str:
+    """What a non-regular file is, in words."""
+    for test, words in ((stat.S_ISDIR, "a folder"), (stat.S_ISFIFO, "a named pipe (FIFO)"),
+                        (stat.S_ISCHR, "a character device"), (stat.S_ISBLK, "a block device"),
+                        (stat.S_ISSOCK, "a socket")):
+        if test(mode):
+            return words
+    return "not a regular file"
+
+
 def file_bytes(path) -> bytes:
-    """All bytes of ``path``; an empty file is an input error."""
+    """All bytes of ``path``; a missing, empty or non-regular file (a folder, a
+    pipe or a device, which are never read: a pipe would wait, /dev/zero never
+    ends) is an input error that says which."""
     path = Path(path)
-    if not path.is_file():
-        raise InputError(path, "file", "an existing file", "no such file")
+    try:
+        mode = path.stat().st_mode
+    except FileNotFoundError:
+        got = f"a link to {os.readlink(path)}, which does not exist" if path.is_symlink() else "no such file"
+        raise InputError(path, "file", "an existing file", got) from None
+    except OSError as error:
+        raise InputError(path, "file", "a readable file", error.strerror) from None
+    if not stat.S_ISREG(mode):
+        link = f", through a link to {path.resolve()}" if path.is_symlink() else ""
+        raise InputError(path, "file", "a regular file of recorded data", f"{_kind(mode)}{link}")
     data = path.read_bytes()
     if len(data) == 0:
         raise InputError(path, "file", "a non-empty file", "0 bytes")
