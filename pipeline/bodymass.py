@@ -119,6 +119,23 @@ class BodyMass:
     flagged: bool
 
 
+# The word a flagged body-mass note carries (body_mass.json "note", and the model's
+# provenance of body_mass_kg), so later stages can find the disagreement.
+DISAGREE = "DISAGREE"
+CALIBRATION_SUSPECTED = "suspected force calibration (or body mass) error"
+
+
+def calibration_suspicion(body_mass_note) -> str | None:
+    """The words later stages carry (the fit's warnings, the diagnosis's finding)
+    when the declared and the force-plate body mass disagree, else None: a force
+    gain error and a wrong declared mass look the same, and either scales every
+    force in body weights, so a fit to them and a diagnosis of them carry it."""
+    if not body_mass_note or DISAGREE not in str(body_mass_note):
+        return None
+    return (f"{CALIBRATION_SUSPECTED}: {str(body_mass_note).split('; ' + DISAGREE)[0]}: "
+            "the GRF in body weights, the fit and any missing physics found carry this ratio")
+
+
 def resolve_body_mass(*, from_force_kg, from_subject_kg, tolerance_fraction: float = 0.05,
                       prefer: str = "subject") -> BodyMass:
     """Choose between the force-plate mass and the subject file's mass [kg].
@@ -144,5 +161,5 @@ def resolve_body_mass(*, from_force_kg, from_subject_kg, tolerance_fraction: flo
     note = (f"force-plate mass {valid['force']:.1f} kg vs subject {valid['subject']:.1f} kg "
             f"({difference:+.1%}); using {prefer}")
     if flagged:
-        note += f"; DISAGREE beyond {tolerance_fraction:.0%}, check the {other} value"
+        note += f"; {DISAGREE} beyond {tolerance_fraction:.0%}, check the {other} value"
     return BodyMass(valid[prefer], prefer, note, flagged)

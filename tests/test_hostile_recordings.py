@@ -8,6 +8,7 @@ Most cases are a copy of the real OpenCap subject with one thing changed."""
 from __future__ import annotations
 
 import errno
+import json
 import os
 import shutil
 from pathlib import Path
@@ -22,7 +23,9 @@ from tests.support.workflow import tree_digest
 from tests.test_robustness import cli
 
 REPO = Path(__file__).resolve().parents[1]
-REALDATA = Path(__file__).parents[2] / "shared" / "realdata"
+# the realdata set beside the project (a worktree sits one folder deeper)
+REALDATA = next((p / "shared" / "realdata" for p in Path(__file__).resolve().parents[2:4]
+                 if (p / "shared" / "realdata").is_dir()), Path(__file__).parents[2] / "shared" / "realdata")
 
 
 @pytest.fixture
@@ -454,3 +457,35 @@ def test_inspect_names_what_the_path_is_instead_of_no_such_file(tmp_path, capsys
     lines = err.strip().splitlines()
     assert status == 2 and len(lines) == 1 and lines[0].startswith(f"error: {path}: file: "), err
     assert got in lines[0]
+
+
+# ---------------------------------------------------------------- a force gain error with the body mass declared
+
+def test_a_body_mass_disagreement_reaches_the_fit_and_the_diagnosis_as_a_suspected_calibration_error(tmp_path):
+    from pipeline import bodymass
+    from pipeline.adapters.diagnosis import _caution
+    from pipeline.diagnosis.finding import with_caution
+    # forces x1.3 with 82.3 kg declared: the plate weighs 107 kg
+    chosen = bodymass.resolve_body_mass(from_force_kg=82.3 * 1.3, from_subject_kg=82.3, tolerance_fraction=0.05)
+    assert chosen.flagged
+    suspicion = bodymass.calibration_suspicion(chosen.note)
+    assert suspicion.startswith("suspected force calibration (or body mass) error: force-plate mass 107.0 kg vs "
+                                "subject 82.3 kg (+30.0%)")
+    # the fit writes it among its warnings; the diagnosis finds it there and says it in the finding
+    (tmp_path / "fit.json").write_text(json.dumps({"warnings": ["an unrelated warning", suspicion]}))
+    caution = _caution(tmp_path / "fit.json")
+    assert caution == suspicion
+    finding = with_caution("The mismatch lies at 20-40 ms.", caution)
+    assert finding.startswith("The mismatch lies at 20-40 ms. Caution: suspected force calibration")
+    assert finding.endswith("the mismatch may lie in the recording, not in the physics.")
+
+
+def test_an_agreeing_body_mass_leaves_the_finding_as_it_is(tmp_path):
+    from pipeline import bodymass
+    from pipeline.adapters.diagnosis import _caution
+    from pipeline.diagnosis.finding import with_caution
+    chosen = bodymass.resolve_body_mass(from_force_kg=83.0, from_subject_kg=82.3, tolerance_fraction=0.05)
+    assert bodymass.calibration_suspicion(chosen.note) is None
+    (tmp_path / "fit.json").write_text(json.dumps({"warnings": []}))
+    assert _caution(tmp_path / "fit.json") is None
+    assert with_caution("The finding.", None) == "The finding."

@@ -13,6 +13,7 @@ from pathlib import Path
 
 
 from model.files import read_parameter_file
+from pipeline import bodymass
 from pipeline.adapters import files
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
@@ -57,10 +58,18 @@ def _context(inputs, base_path=None, *, span_s):
                          span_s=span_s, max_evaluations=1)
 
 
+def _caution(fit_json):
+    """The fit's suspected calibration error, if it warned of one (pipeline.bodymass)."""
+    warnings = files.read_json(fit_json).get("warnings") or []
+    return next((w for w in warnings if w.startswith(bodymass.CALIBRATION_SUSPECTED)), None)
+
+
 def diagnose_rank(*, span_s, out, base, **inputs):
     context = _context(_inputs(**inputs), span_s=span_s)
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
-    files.write_json(out, stage.rank(context))
+    ranking = stage.rank(context)
+    caution = _caution(inputs["fit_json"])
+    files.write_json(out, {**ranking, "caution": caution} if caution else ranking)
 
 
 def _stored(candidate):

@@ -7,6 +7,7 @@ from pathlib import Path
 
 from model.errors import ParameterError
 from model.files import read_parameter_file
+from pipeline import bodymass
 from pipeline.adapters import files
 from pipeline.errors import InputError
 from pipeline.fit import impact_tests
@@ -120,9 +121,10 @@ def fit_command(*, params, provenance, trials, touchdown, landing, grf, softtiss
     measured = {Path(p).stem: files.read_json(p) for p in softtissue}
     table4, spectra, impact_warnings = impact_tests.table4(result["params"], measured,
                                                            peak_force_n=_peak_forces(impact_events))
-    _write(Path(out), result, table4, spectra, impact_warnings + ([] if provenance_data else
-                                                                  [f"{provenance}: no provenance, coupling "
-                                                                   "start sources unknown"]),
+    suspicion = bodymass.calibration_suspicion(
+        ((provenance_data or {}).get("parameters", {}).get("body_mass_kg") or {}).get("source"))
+    _write(Path(out), result, table4, spectra, impact_warnings + ([suspicion] if suspicion else []) +
+           ([] if provenance_data else [f"{provenance}: no provenance, coupling start sources unknown"]),
            _coupling_start(model, provenance_data), chosen, trials)
 
 

@@ -112,3 +112,11 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
             f"0-{1000 * mismatch['span_s']:.0f} ms) is within the base model's ordinary misfit ({thresholds['structure_threshold_percent']:.1f} %, "
             f"calibrated on null subjects), and no library extension lowers it by more than its own calibrated "
             f"threshold ({_threshold_text(thresholds)}).")
+
+
+def with_caution(text: str, caution: str | None) -> str:
+    """The finding, followed by what may explain the mismatch outside the model
+    (a suspected force calibration error): said, never hidden in a log."""
+    if not caution:
+        return text
+    return f"{text} Caution: {caution}; the mismatch may lie in the recording, not in the physics."

@@ -22,7 +22,7 @@ import numpy as np
 from model import simulate
 from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.features import state_features
-from pipeline.diagnosis.finding import finding
+from pipeline.diagnosis.finding import finding, with_caution
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
@@ -249,7 +249,7 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
     return {
         "verdict": verdict["verdict"], "extension": extension, "mismatch": mismatch,
         "before": _metrics(base), "after": _metrics(chosen) if chosen else None,
-        "finding": finding(verdict, mismatch, base, thresholds=thresholds),
+        "finding": with_caution(finding(verdict, mismatch, base, thresholds=thresholds), ranking.get("caution")),
         "details": {
             "reason": verdict["reason"], "thresholds": thresholds,
             "before_trials": base["trials"], "after_trials": chosen["trials"] if chosen else None,
