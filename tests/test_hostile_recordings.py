@@ -489,3 +489,41 @@ def test_an_agreeing_body_mass_leaves_the_finding_as_it_is(tmp_path):
     (tmp_path / "fit.json").write_text(json.dumps({"warnings": []}))
     assert _caution(tmp_path / "fit.json") is None
     assert with_caution("The finding.", None) == "The finding."
+
+
+def test_the_subject_name_rule_is_said_as_it_is_applied():
+    from pipeline.adapters.subject import validate
+    with pytest.raises(InputError) as error:
+        validate({"subjects": ["fz.base"]}, schema_name="config", file="config.yaml")
+    message = str(error.value)
+    assert "config.yaml: subjects.0: expected a name of letters, digits, '_' and '-' that starts with a letter or " \
+           'digit, got "fz.base"' in message and "'.'" not in message
+
+
+@pytest.mark.parametrize("trial", ["drop01", "drop02"])
+def test_the_synthetic_c3d_landings_pass_every_check_unwarned(tmp_path, capsys, trial):
+    # another reader (C3D with plate corners, z up, 240 Hz markers) through the same checks
+    folder = tmp_path / "raw" / "S01"
+    shutil.copytree(REPO / "raw" / "S01", folder)
+    err = run_kinematics(capsys, folder, trial, tmp_path / "processed", expect_error=False)
+    assert "warning" not in err, err
+
+
+def test_a_project_records_the_code_files_it_reads_relative_to_itself(tmp_path):
+    # a project holding the code (a clone, or a copy of one): the model defaults are recorded as
+    # model/params/..., the same in every copy, so a copy reruns nothing ("Set of input files has changed")
+    import subprocess
+    import sys
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text("subjects: [pain-challis-2006]\n")
+    shutil.copytree(REPO / "raw" / "pain-challis-2006", tmp_path / "raw" / "pain-challis-2006")
+    for name in ("Snakefile", "workflow", "model", "pipeline"):
+        (tmp_path / name).symlink_to(REPO / name)
+    result = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "-n",
+                             "processed/pain-challis-2006/model/parameters.yaml"], cwd=tmp_path,
+                            capture_output=True, text=True, env={**os.environ, "PYTHONPATH": str(REPO)})
+    assert result.returncode == 0, result.stderr
+    inputs = [line for line in (result.stdout + result.stderr).splitlines() if line.strip().startswith("input:")]
+    recorded = [p.strip() for line in inputs for p in line.split(":", 1)[1].split(",")]
+    assert "model/params/defaults.yaml" in recorded and "model/params/pain_challis_2006.yaml" in recorded
+    assert not [p for p in recorded if p.startswith("/")], recorded
