@@ -35,10 +35,14 @@ BODY_MASS_RANGE_KG = (20.0, 300.0)
 # bottoming and stiff landings from higher drops reach 20 BW and more.
 LANDING_PEAK_RANGE_BW = (1.0, 100.0)
 LANDING_PEAK_UNUSUAL_BW = 12.0
-# Any one plate sample [N]. ESTIMATE from vendor measuring ranges: Kistler
-# multicomponent plates measure Fz up to 20 kN, AMTI OR6-7 up to 8.9 kN; a larger
-# sample is beyond what a lab plate records, so the file is corrupt or mis-scaled.
-MAX_PLATE_FORCE_N = 20_000.0
+# Any one plate sample [N], two tiers. ESTIMATES from vendor measuring ranges:
+# Kistler multicomponent plates measure Fz up to 20 kN, AMTI OR6-7 up to 8.9 kN.
+# Above 20 kN is unusual (a warning: a 120 kg athlete's 20 BW landing reaches
+# 23.5 kN, and some plates are rated higher); above 50 kN, 2.5 times the common
+# range and five times a heavy subject's hardest landing, is beyond what a lab
+# plate records, so the file is corrupt or mis-scaled.
+MAX_PLATE_FORCE_N = 50_000.0
+UNUSUAL_PLATE_FORCE_N = 20_000.0
 # COP of a plate that knows its corners: inside the outline plus this margin [m]
 # wherever the plate carries more than COP_GATE_LOAD_FRACTION of its peak. Near
 # touchdown and lift-off the COP of a lightly loaded plate wanders past the edge
@@ -139,10 +143,12 @@ def check_plate_rate(plates, /) -> None:
                          f"in seconds", f"{rate_hz:.4g} Hz over {plates.time_s[-1] - plates.time_s[0]:.6g} s{hint}")
 
 
-def check_plate_samples(plates, /) -> None:
+def check_plate_samples(plates, /) -> str | None:
     """Every force sample finite and within ``MAX_PLATE_FORCE_N``; the error names
-    the plate, the channel, how many samples and where."""
+    the plate, the channel, how many samples and where. Returns a warning text
+    when a sample exceeds ``UNUSUAL_PLATE_FORCE_N``, else None."""
     check_plate_rate(plates)
+    unusual = None
     for plate in plates.plates:
         for axis, name in enumerate("xyz"):
             values = plate.force_n[:, axis]
@@ -152,8 +158,13 @@ def check_plate_samples(plates, /) -> None:
             worst = int(np.argmax(np.abs(values)))
             if abs(values[worst]) > MAX_PLATE_FORCE_N:
                 raise InputError(None, f"{plate.name} f{name}", f"forces within +-{MAX_PLATE_FORCE_N:g} N "
-                                 "(a lab plate's range; corrupt file or wrong units?)",
+                                 "(beyond any lab plate's range; corrupt file or wrong units?)",
                                  f"{values[worst]:.4g} N at {plates.time_s[worst]:.4f} s")
+            if abs(values[worst]) > UNUSUAL_PLATE_FORCE_N and unusual is None:
+                unusual = (f"{plate.name} f{name} reaches {values[worst]:.4g} N at {plates.time_s[worst]:.4f} s, "
+                           f"beyond the {UNUSUAL_PLATE_FORCE_N:g} N range of common plates: kept; check the "
+                           "plate's rated range and calibration")
+    return unusual
 
 
 def check_cop_on_plate(plates, /) -> None:

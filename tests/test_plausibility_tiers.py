@@ -130,3 +130,17 @@ def test_a_landing_without_horizontal_travel_allows_half_a_metre_per_second():
     plausibility.check_horizontal_impulse((0.5, 0.0), (0.0, 0.0), field="f", axes="x, z")
     with pytest.raises(InputError):
         plausibility.check_horizontal_impulse((0.51, 0.0), (0.0, 0.0), field="f", axes="x, z")
+
+
+@pytest.mark.parametrize("peak_n, outcome", [(19_999.0, "pass"), (20_001.0, "warn"), (50_000.0, "warn"),
+                                            (50_001.0, "stop")])
+def test_a_plate_sample_bound_on_both_sides_of_each_tier(peak_n, outcome):
+    force = _landing(peak_n=peak_n - 700.0)
+    if outcome == "stop":
+        with pytest.raises(InputError, match="P1 fz: expected forces within \\+-50000 N"):
+            plausibility.check_plate_samples(_plates(force))
+        return
+    text = plausibility.check_plate_samples(_plates(force))
+    assert (text is None) == (outcome == "pass")
+    if text:
+        assert "beyond the 20000 N range of common plates: kept" in text

@@ -108,7 +108,7 @@ def body_mass(capsys, folder, built, out):
 def test_force_columns_times_1000_stop_at_ingest(subject, tmp_path, capsys):
     rewrite_mot(subject / "land02_forces.mot", lambda t: t.update(t.filter(like="ground_force_v") * 1000))
     line = ingest_forces(capsys, subject, "land02", tmp_path)
-    assert "land02_forces.mot: 1 fy: expected forces within +-20000 N" in line
+    assert "land02_forces.mot: 1 fy: expected forces within +-50000 N" in line
     assert not list(tmp_path.glob("land02_forces_raw*"))
 
 
@@ -117,7 +117,7 @@ def test_force_of_1e30_stops_at_ingest(subject, tmp_path, capsys):
         table.loc[500, "1_ground_force_vy"] = 1e30
     rewrite_mot(subject / "land02_forces.mot", spike)
     line = ingest_forces(capsys, subject, "land02", tmp_path)
-    assert "1 fy: expected forces within +-20000 N" in line and "got 1e+30 N" in line
+    assert "1 fy: expected forces within +-50000 N" in line and "got 1e+30 N" in line
 
 
 def test_forces_scaled_by_five_pass_the_plate_but_not_the_body_mass(subject, tmp_path, capsys):

@@ -9,7 +9,7 @@ import numpy as np
 from pipeline import kinematics, plausibility
 from pipeline.adapters import files, tables
 from pipeline.adapters.subject import load_subject
-from pipeline.errors import InputError
+from pipeline.errors import InputError, warn
 from pipeline.recording import ForcePlates, Markers, Provenance
 from pipeline.settings import COP_THRESHOLD_N
 
@@ -148,10 +148,12 @@ def _check_plates(plates, sources):
     for plate in plates.plates:
         one = ForcePlates(plates.time_s, (plate,), plates.vertical_axis)
         try:
-            plausibility.check_plate_samples(one)
+            unusual = plausibility.check_plate_samples(one)
             plausibility.check_cop_on_plate(one)
         except InputError as error:
             raise error.with_file(sources[plate.name]) from None
+        if unusual:
+            warn(sources[plate.name], "force", unusual)
 
 
 def ingest_forces(*, subject, trial, out, meta, cop_threshold_n=COP_THRESHOLD_N):
