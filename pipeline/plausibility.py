@@ -143,6 +143,25 @@ def check_plate_rate(plates, /) -> None:
                          f"in seconds", f"{rate_hz:.4g} Hz over {plates.time_s[-1] - plates.time_s[0]:.6g} s{hint}")
 
 
+# A single sample that leaves both its neighbours by more than this rate times
+# the sample interval [N/s] is a spike (a flipped bit, a transmission error), not
+# force: the hardest landings load at about 1000 BW/s, 1 MN/s for 100 kg (stiff
+# heel-first landings, 0.1 s to peaks near 10 BW); 5 MN/s is five times that.
+# ESTIMATE.
+MAX_SPIKE_RATE_N_PER_S = 5e6
+
+
+def _spike(values, time_s):
+    """(index, departure [N]) of the largest one-sample spike beyond the bound, or None."""
+    if len(values) < 3:
+        return None
+    before, after = values[1:-1] - values[:-2], values[1:-1] - values[2:]
+    departure = np.where(np.sign(before) == np.sign(after), np.minimum(np.abs(before), np.abs(after)), 0.0)
+    bound = MAX_SPIKE_RATE_N_PER_S * float(np.median(np.diff(time_s)))
+    worst = int(np.argmax(departure))
+    return (worst + 1, float(departure[worst])) if departure[worst] > bound else None
+
+
 def check_plate_samples(plates, /) -> str | None:
     """Every force sample finite and within ``MAX_PLATE_FORCE_N``; the error names
     the plate, the channel, how many samples and where. Returns a warning text
@@ -160,6 +179,14 @@ def check_plate_samples(plates, /) -> str | None:
                 raise InputError(None, f"{plate.name} f{name}", f"forces within +-{MAX_PLATE_FORCE_N:g} N "
                                  "(beyond any lab plate's range; corrupt file or wrong units?)",
                                  f"{values[worst]:.4g} N at {plates.time_s[worst]:.4f} s")
+            spike = _spike(values, plates.time_s)
+            if spike:
+                row, departure = spike
+                raise InputError(None, f"{plate.name} f{name}", "a force that leaves its neighbouring samples by "
+                                 f"at most {MAX_SPIKE_RATE_N_PER_S / 1e6:g} MN/s times the sample interval (a "
+                                 "one-sample spike is a corrupt sample, not force)",
+                                 f"{values[row]:.4g} N at {plates.time_s[row]:.4f} s, {departure:.4g} N away from "
+                                 "both neighbours")
             if abs(values[worst]) > UNUSUAL_PLATE_FORCE_N and unusual is None:
                 unusual = (f"{plate.name} f{name} reaches {values[worst]:.4g} N at {plates.time_s[worst]:.4f} s, "
                            f"beyond the {UNUSUAL_PLATE_FORCE_N:g} N range of common plates: kept; check the "

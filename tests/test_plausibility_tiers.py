@@ -144,3 +144,15 @@ def test_a_plate_sample_bound_on_both_sides_of_each_tier(peak_n, outcome):
     assert (text is None) == (outcome == "pass")
     if text:
         assert "beyond the 20000 N range of common plates: kept" in text
+
+
+@pytest.mark.parametrize("jump_n, stops", [(4_900.0, False), (5_100.0, True)])
+def test_a_one_sample_spike_bound_on_both_sides(jump_n, stops):
+    # at 1 kHz the bound is 5 MN/s x 1 ms = 5 kN away from both neighbours
+    force = _landing()
+    force[700] += jump_n
+    if stops:
+        with pytest.raises(InputError, match="P1 fz: expected a force that leaves its neighbouring samples"):
+            plausibility.check_plate_samples(_plates(force))
+    else:
+        plausibility.check_plate_samples(_plates(force))

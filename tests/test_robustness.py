@@ -290,7 +290,7 @@ def test_a_byte_flipped_c3d_plate_sample_is_stopped_by_the_gate(tmp_path):
     path.write_bytes(bytes(data))
     flipped = read(path)
     assert not np.allclose(flipped.forces.plates[1].force_n, original.forces.plates[1].force_n)
-    with pytest.raises(InputError, match="plate2 f[xyz]: expected forces within"):
+    with pytest.raises(InputError, match="plate2 f[xyz]: expected a force that leaves its neighbouring samples"):
         check_plate_samples(flipped.forces)
 
 
