@@ -156,3 +156,13 @@ def test_a_one_sample_spike_bound_on_both_sides(jump_n, stops):
             plausibility.check_plate_samples(_plates(force))
     else:
         plausibility.check_plate_samples(_plates(force))
+
+
+def test_the_report_carries_each_unusual_landing_peak():
+    import pandas as pd
+    from pipeline.report.grf import unusual_peak_notes
+    text = plausibility.check_landing_peak(21.4, field="peak")
+    # landings.csv as read back: an empty cell is NaN
+    table = pd.DataFrame({"trial": ["DJ1", "DJ2"], "warnings": [text, float("nan")]})
+    assert unusual_peak_notes(table) == [f"DJ1: {text}"]
+    assert unusual_peak_notes(pd.DataFrame({"trial": ["DJ1"]})) == [] and unusual_peak_notes(None) == []

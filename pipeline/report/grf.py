@@ -70,6 +70,15 @@ def peak_rows(subject: SubjectData, measured: dict) -> list:
     return rows
 
 
+def unusual_peak_notes(landings) -> list:
+    """'<trial>: <warning>' for each landing the summary kept with a warning
+    (landings.csv's ``warnings`` column; absent in tables written before it)."""
+    if landings is None or "warnings" not in landings:
+        return []
+    return [f"{trial}: {text}" for trial, text in zip(landings["trial"], landings["warnings"])
+            if isinstance(text, str) and text]
+
+
 def add(doc, subject: SubjectData, run) -> list:
     absent = []
     doc.section(6, TITLE)
@@ -78,9 +87,7 @@ def add(doc, subject: SubjectData, run) -> list:
         doc.notice("this subject has no landing trials with force-plate recordings, so there is no ground reaction "
                    "force to fit.")
         return ["GRF fit: no landing with force recordings"]
-    notes = ([f"{row.trial}: {row.warnings}" for row in subject.landings.itertuples(index=False)
-              if isinstance(getattr(row, "warnings", ""), str) and row.warnings]
-             if subject.landings is not None else [])
+    notes = unusual_peak_notes(subject.landings)
     if notes:
         doc.notice("unusual landing peaks, kept: " + "; ".join(notes), label="Unusual")
     fit = subject.fit
