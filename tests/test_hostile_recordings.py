@@ -527,3 +527,14 @@ def test_a_project_records_the_code_files_it_reads_relative_to_itself(tmp_path):
     recorded = [p.strip() for line in inputs for p in line.split(":", 1)[1].split(",")]
     assert "model/params/defaults.yaml" in recorded and "model/params/pain_challis_2006.yaml" in recorded
     assert not [p for p in recorded if p.startswith("/")], recorded
+
+
+def test_a_config_with_an_alias_bomb_is_validated_in_linear_time():
+    # Snakemake's own loader keeps aliases as shared objects: 30 levels of two references are 2**30 paths
+    from pipeline.adapters.subject import validate
+    nest = ["lol"]
+    for _ in range(30):
+        nest = [nest, nest]
+    with pytest.raises(InputError) as error:
+        validate({"subjects": ["S01"], "description": nest}, schema_name="config", file="config.yaml")
+    assert str(error.value).startswith("config.yaml: ")     # the schema's complaint, reached at once

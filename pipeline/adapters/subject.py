@@ -81,15 +81,23 @@ def validate(document, *, schema_name: str, file) -> dict:
     return _with_defaults(document, schema)
 
 
-def _refuse_non_finite(value, file, path=()):
+def _refuse_non_finite(value, file, path=(), seen=None):
     """YAML's .nan and .inf are numbers to jsonschema (nan > 0 is simply False,
-    so no bound ever fails), so they are refused here, naming the key."""
+    so no bound ever fails), so they are refused here, naming the key. Each
+    mapping and list is walked once: a document from a loader that keeps aliases
+    (Snakemake's, for the config) shares them, and a nest of aliases walked as a
+    tree would take exponential time."""
+    seen = set() if seen is None else seen
+    if isinstance(value, (dict, list)):
+        if id(value) in seen:
+            return
+        seen.add(id(value))
     if isinstance(value, dict):
         for key, item in value.items():
-            _refuse_non_finite(item, file, (*path, key))
+            _refuse_non_finite(item, file, (*path, key), seen)
     elif isinstance(value, list):
         for index, item in enumerate(value):
-            _refuse_non_finite(item, file, (*path, index))
+            _refuse_non_finite(item, file, (*path, index), seen)
     elif isinstance(value, float) and not math.isfinite(value):
         raise InputError(file, _dotted(path), "a finite number", value)
 
