@@ -538,3 +538,15 @@ def test_a_config_with_an_alias_bomb_is_validated_in_linear_time():
     with pytest.raises(InputError) as error:
         validate({"subjects": ["S01"], "description": nest}, schema_name="config", file="config.yaml")
     assert str(error.value).startswith("config.yaml: ")     # the schema's complaint, reached at once
+
+
+def test_a_periodic_subject_name_is_one_line_from_the_workflow_not_a_snakemake_error(tmp_path):
+    from tests.support.workflow import snakemake
+    name = "s" + "ab" * 20
+    (tmp_path / "config").mkdir()
+    (tmp_path / "config" / "config.yaml").write_text(f"subjects: [{name}]\n")
+    result = snakemake(tmp_path, "-n")
+    errors = [line for line in result.stderr.splitlines() if line.startswith("error: ")]
+    assert result.returncode != 0 and "PeriodicWildcardError" not in result.stderr
+    assert len(errors) == 1 and errors[0].startswith("error: config/config.yaml: subjects.0: expected a name that "
+                                                     "does not end in one run"), result.stderr
