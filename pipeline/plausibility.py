@@ -374,6 +374,11 @@ SYNC_ARRIVAL_M = 0.02
 # jumps and 0.22-0.30 on S01; the talus sits on the calcaneus, in the rear third
 # of the foot. Above one half the toe and heel labels are swapped. ESTIMATE.
 ANKLE_MAX_FRACTION_FROM_HEEL = 0.5
+# A declared forward axis lies within this of the feet's heel-to-toe direction
+# [deg]: feet turn out by 5-20 deg each in standing and landing, and both legs
+# lumped point forward on average; 60 deg off is a wrong axis (90: a side axis,
+# 180: the opposite sign). ESTIMATE.
+MAX_FORWARD_OFF_FEET_DEG = 60.0
 
 
 def foot_arrival_offset_s(low_foot_m, time_s, /, *, touchdown_s: float, contact_end_s: float) -> float | None:

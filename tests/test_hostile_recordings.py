@@ -345,10 +345,13 @@ def test_toe_and_heel_labels_swapped_stop(opencap, tmp_path, capsys):
     assert "subject.yaml: landmarks.toe and landmarks.heel: expected the ankle over the rear half of the foot" in line
 
 
-def test_a_forward_axis_against_the_feet_stops(opencap, tmp_path, capsys):
-    edit_yaml(opencap / "subject.yaml", lambda d: d["lab"].update(forward_axis="-x"))
+@pytest.mark.parametrize("axis, off", [("-x", "180 deg"), ("+z", "90 deg")])
+def test_a_forward_axis_against_or_across_the_feet_stops(opencap, tmp_path, capsys, axis, off):
+    # OpenCap's feet point along +x (y up)
+    edit_yaml(opencap / "subject.yaml", lambda d: d["lab"].update(forward_axis=axis))
     line = run_kinematics(capsys, opencap, "DJ1", tmp_path / "processed")
-    assert "subject.yaml: lab.forward_axis: expected the direction the feet point" in line and "'-x'" in line
+    assert "subject.yaml: lab.forward_axis: expected the direction the feet point" in line
+    assert f"got '{axis}', {off} from the feet" in line
 
 
 def test_the_forward_axis_the_feet_point_along_passes(opencap, tmp_path, capsys):

@@ -104,9 +104,10 @@ def _first_contact(forces, frame, planar, touchdown_s, window_s):
                                    touchdown_s=touchdown_s, window_s=window_s)
 
 
-def _check_orientation(subject, document, source, frame, planar):
-    """The declared forward axis points the way the feet do (heel to toe), and the
-    ankle lies over the rear of the foot (toe and heel labels not swapped)."""
+def _check_orientation(subject, document, source, frame, planar, landmarks):
+    """The declared forward axis points the way the feet do (heel to toe, within
+    ``plausibility.MAX_FORWARD_OFF_FEET_DEG``), and the ankle lies over the rear of
+    the foot (toe and heel labels not swapped)."""
     from pipeline import plausibility
 
     if {"heel_x_m", "toe_x_m", "ankle_x_m"} <= set(planar):
@@ -115,12 +116,16 @@ def _check_orientation(subject, document, source, frame, planar):
         except InputError as error:
             raise error.with_file(subject) from None
     declared = document.get("lab", {}).get("forward_axis")
-    if declared is not None and {"heel_x_m", "toe_x_m"} <= set(planar):
-        along = float(np.nanmedian(planar["toe_x_m"] - planar["heel_x_m"]))
-        if along < 0:
-            raise InputError(subject, "lab.forward_axis", "the direction the feet point (heel to toe in "
-                             f"{Path(source).name})", f"'{declared}', against the feet ({-along * 100:.0f} cm "
-                             "from heel back to toe along it)")
+    if declared is not None and {"heel", "toe"} <= set(landmarks.positions_m):
+        up = frame.projection[1]
+        feet = np.nanmedian(landmarks.positions_m["toe"] - landmarks.positions_m["heel"], axis=0)
+        feet = feet - (feet @ up) * up
+        if np.all(np.isfinite(feet)) and np.linalg.norm(feet) > 0:
+            off_deg = float(np.degrees(np.arccos(np.clip(frame.projection[0] @ feet / np.linalg.norm(feet), -1, 1))))
+            if off_deg > plausibility.MAX_FORWARD_OFF_FEET_DEG:
+                raise InputError(subject, "lab.forward_axis", "the direction the feet point (heel to toe in "
+                                 f"{Path(source).name}, within {plausibility.MAX_FORWARD_OFF_FEET_DEG:g} deg)",
+                                 f"'{declared}', {off_deg:.0f} deg from the feet")
 
 
 def _check_sync(planar, event, source):
@@ -170,7 +175,7 @@ def landing_kinematics(*, subject, markers, filled_markers, meta, events, forces
                                                angle_window_s=flight_angle_window_s, gravity_m_per_s2=gravity_m_per_s2)
     except InputError as error:
         raise error.with_file(source) from None
-    _check_orientation(subject, document, source, frame, flight_planar)
+    _check_orientation(subject, document, source, frame, flight_planar, landmarks)
     _check_sync(flight_planar, event, source)
     contact = _first_contact(forces, frame, flight_planar, touchdown_s, first_contact_window_s)
     files.write_csv(angles, angles_table(table, planar, touchdown_s=touchdown_s))
