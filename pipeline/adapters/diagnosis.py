@@ -13,6 +13,7 @@ from pathlib import Path
 
 
 from model.files import read_parameter_file
+from pipeline import bodymass
 from pipeline.adapters import files
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
@@ -84,13 +85,21 @@ def _check_span(recorded, *, span_s, grf) -> None:
                              f"0-{trial.time_s[-1]:.3f} s")
 
 
+def _caution(fit_json):
+    """The fit's suspected calibration error, if it warned of one (pipeline.bodymass)."""
+    warnings = files.read_json(fit_json).get("warnings") or []
+    return next((w for w in warnings if w.startswith(bodymass.CALIBRATION_SUSPECTED)), None)
+
+
 def diagnose_rank(*, span_s, out, base, **inputs):
     loaded = _inputs(**inputs)
     _check_span(loaded[2], span_s=span_s, grf=inputs["grf"])
     context = _context(loaded, span_s=span_s)
     _rate_warning(context, source=inputs["grf"])
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
-    files.write_json(out, stage.rank(context))
+    ranking = stage.rank(context)
+    caution = _caution(inputs["fit_json"])
+    files.write_json(out, {**ranking, "caution": caution} if caution else ranking)
 
 
 def _stored(candidate):

@@ -14,8 +14,8 @@ from pipeline import plausibility
 from pipeline.errors import InputError, warn
 
 
-def corrected_plates(table_path, meta_path, *, cop_threshold_n, require_unloaded):
-    """A trial's plates (forces_raw) with the baseline removed, a baseline report and the meta.
+def corrected_plates(table_path, meta_path, *, cop_threshold_n, require_unloaded, max_unloaded_n=50.0):
+    """A trial's plates (forces_raw), checked, with the baseline removed; a baseline report and the meta.
 
     A quiet-standing trial may never unload the plate; without an unloaded
     stretch its plate zero is taken as recorded, and the report says so.
@@ -23,20 +23,25 @@ def corrected_plates(table_path, meta_path, *, cop_threshold_n, require_unloaded
     meta = files.read_json(meta_path)
     plates = tables.plates_from_table(files.read_csv(table_path), meta=meta)
     try:
-        plates, found = plate_forces.remove_baseline(plates, cop_threshold_n=cop_threshold_n)
-        baseline = {"window_s": list(found.window_s), "automatic": found.automatic,
-                    "force_offset_n": found.force_offset_n}
+        plausibility.check_vertical_axis(plates)
+        plausibility.check_saturation(plates, min_load_n=max_unloaded_n)
+        try:
+            plates, found = plate_forces.remove_baseline(plates, cop_threshold_n=cop_threshold_n)
+            baseline = {"window_s": list(found.window_s), "automatic": found.automatic,
+                        "force_offset_n": found.force_offset_n}
+        except InputError:
+            if require_unloaded:
+                raise
+            baseline = {"window_s": None, "note": "no unloaded stretch: plate zero as recorded"}
     except InputError as error:
-        if require_unloaded:
-            raise error.with_file(meta["provenance"]["path"]) from None
-        baseline = {"window_s": None, "note": "no unloaded stretch: plate zero as recorded"}
+        raise error.with_file(meta["provenance"]["path"]) from None
     return plates, baseline, meta
 
 
-def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded):
+def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded, max_unloaded_n=50.0):
     """Sum of a trial's plates with the baseline removed, a baseline report and the meta."""
     plates, baseline, meta = corrected_plates(table_path, meta_path, cop_threshold_n=cop_threshold_n,
-                                              require_unloaded=require_unloaded)
+                                              require_unloaded=require_unloaded, max_unloaded_n=max_unloaded_n)
     try:
         total = plate_forces.sum_plates(plates, cop_threshold_n=cop_threshold_n)
     except InputError as error:
@@ -53,6 +58,21 @@ def _vertical(total, vertical_axis):
     return total.force_n[:, vertical_axis]
 
 
+def _check_zero(vertical, time_s, *, threshold_n, min_flight_s, source, min_duration_s=0.010):
+    """The ground never pulls; a plate zero that moves across the record's unloaded
+    stretches is a warning line (a larger drift stops at the pull or the touchdown's rise)."""
+    try:
+        plausibility.check_no_pull(vertical, time_s, threshold_n=threshold_n, min_duration_s=min_duration_s)
+    except InputError as error:
+        raise error.with_file(source) from None
+    move_n, at_s = plausibility.zero_drift_n(vertical, time_s, threshold_n=threshold_n,
+                                             min_duration_s=min_flight_s)
+    if abs(move_n) > plausibility.ZERO_DRIFT_WARN_N:
+        warn(source, "vertical force", f"the plate zero moves by {move_n:+.1f} N (at {at_s:.3f} s) across the "
+             f"unloaded parts of the record, more than {plausibility.ZERO_DRIFT_WARN_N:g} N: a drifting "
+             "amplifier; forces and the body mass carry this offset")
+
+
 def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
     """Touchdown, lift-off and the contact's peak; raises (naming ``source``) if no landing."""
     try:
@@ -64,6 +84,18 @@ def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
     if start:
         warn(source, "force start", start)
     peak = plate_forces.contact_peak_index(vertical, contact=contact)
+    earlier = plausibility.earlier_impact(vertical, time_s, touchdown_index=contact.touchdown_index,
+                                          threshold_n=threshold_n)
+    if earlier:
+        start_s, end_s, peak_n, median_n = earlier
+        warn(source, "touchdown", f"the plate is loaded from {start_s:.3f} to {end_s:.3f} s with a peak of "
+             f"{peak_n:.0f} N ({peak_n / median_n:.1f} times its median): an impact with no flight before it, "
+             f"so not taken as the landing; the landing reported starts at {contact.touchdown_s:.3f} s after a "
+             "flight. If the subject stood on the plate before the drop, the earlier impact is the landing meant")
+    try:
+        plausibility.check_landing_rise(vertical, time_s, touchdown_index=contact.touchdown_index, peak_index=peak)
+    except InputError as error:
+        raise error.with_file(source) from None
     return {"touchdown_s": contact.touchdown_s, "touchdown_index": contact.touchdown_index,
             "liftoff_s": contact.liftoff_s, "liftoff_index": contact.liftoff_index,
             "peak_vertical_n": float(vertical[peak]), "time_to_peak_s": float(time_s[peak] - contact.touchdown_s)}
@@ -75,6 +107,8 @@ def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_fli
                                                         require_unloaded=find_touchdown)
     vertical = _vertical(total, axis)
     source = info["provenance"]["path"]
+    if baseline["window_s"] is not None:
+        _check_zero(vertical, time_s, threshold_n=contact_threshold_n, min_flight_s=min_flight_s, source=source)
     contact = (_contact_summary(vertical, time_s, threshold_n=contact_threshold_n, min_flight_s=min_flight_s,
                                 source=source) if find_touchdown
                else {"touchdown_s": None, "touchdown_index": None, "liftoff_s": None, "liftoff_index": None})
@@ -145,6 +179,35 @@ def _impulse_mass(frame, event, markers, hip_labels, vertical_axis, *, gravity):
             "flight_fit_rms_m": [fits[0][1], fits[1][1]]}
 
 
+def _horizontal_momentum_check(frame, event, markers, hip_labels, *, mass_kg):
+    """The plate's horizontal impulse over the contact against the hip's horizontal
+    velocity change between the flights around it (plausibility.check_horizontal_impulse)."""
+    before, after = _flight_windows(frame, event, threshold_n=event["contact_threshold_n"])
+    if before is None or after is None:
+        return
+    up = event["vertical_axis"]
+    horizontal = [a for a in range(3) if a != up]
+    t = markers["time_s"].to_numpy()
+    hip = np.stack([markers[[f"{label}_{'xyz'[a]}_m" for label in hip_labels]].mean(axis=1).to_numpy()
+                    for a in horizontal], axis=1)
+    velocity = []
+    for start, end in (before, after):
+        inside = (t >= start) & (t <= end) & np.all(np.isfinite(hip), axis=1)
+        if inside.sum() < 3:
+            return
+        velocity.append(np.polyfit(t[inside], hip[inside], 1)[0])   # horizontal flight: constant velocity
+    time_s = frame["time_s"].to_numpy()
+    force = frame[[f"f{'xyz'[a]}_n" for a in horizontal]].to_numpy()
+    contact = (time_s >= event["touchdown_s"]) & (time_s <= event["liftoff_s"])
+    impulse = np.trapezoid(force[contact], time_s[contact], axis=0)
+    try:
+        plausibility.check_horizontal_impulse(impulse / mass_kg, velocity[1] - velocity[0],
+                                              field=f"horizontal force with the {mass_kg:.1f} kg body mass",
+                                              axes=", ".join("xyz"[a] for a in horizontal))
+    except InputError as error:
+        raise error.with_file(event["source"]) from None
+
+
 def body_mass(*, subject, forces, events, markers, tolerance_fraction, gravity, out):
     """Body mass from quiet standing, else impulse-momentum, compared with subject.yaml."""
     document = load_subject(subject)
@@ -176,6 +239,11 @@ def body_mass(*, subject, forces, events, markers, tolerance_fraction, gravity, 
                                                 tolerance_fraction=tolerance_fraction)
     except InputError as error:
         raise error.with_file(subject) from None
+    for force_path, event_path in zip(map(Path, forces), events):
+        trial, event = force_path.parent.name, files.read_json(event_path)
+        if event["touchdown_s"] is not None and trial in markers_by_trial and hip_labels:
+            _horizontal_momentum_check(files.read_csv(force_path), event, files.read_csv(markers_by_trial[trial]),
+                                       hip_labels, mass_kg=chosen.mass_kg)
     spread = (float(np.ptp([e["mass_kg"] for e in estimates]) / from_force) if len(estimates) > 1 else None)
     # a disagreement is kept (the lab may know better) but must be seen during the run
     if chosen.flagged:

@@ -117,3 +117,11 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
     return (f"Nothing detectable is missing: the held-out RMS error ({base['rms_percent']:.1f} % of the peak over "
             f"0-{1000 * mismatch['span_s']:.0f} ms) {misfit}, and no library extension lowers it by more than its "
             f"own calibrated threshold ({_threshold_text(thresholds)}).")
+
+
+def with_caution(text: str, caution: str | None) -> str:
+    """The finding, followed by what may explain the mismatch outside the model
+    (a suspected force calibration error): said, never hidden in a log."""
+    if not caution:
+        return text
+    return f"{text} Caution: {caution}; the mismatch may lie in the recording, not in the physics."

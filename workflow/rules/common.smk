@@ -1,10 +1,12 @@
 # Config and subjects, validated when the workflow is parsed; trials and paths.
+import os
 import sys
 from pathlib import Path
 
 from snakemake.utils import validate
 
-from pipeline.adapters.subject import load_subject, trial_files, validate as validate_document
+from pipeline.adapters.subject import (check_workflow_config, config_origin, load_subject, trial_files,
+                                       validate as validate_document)
 from pipeline.errors import InputError
 from pipeline.inertia.estimates import missing_inputs as missing_inertia_inputs
 
@@ -15,11 +17,19 @@ def _stop(error):
     sys.exit(2)
 
 
+def _config_error(error):
+    """The error naming the config file (or --config) that set the offending key."""
+    return error.with_file(config_origin(error.field, configfiles=workflow.configfiles,
+                                         command_line_files=workflow.overwrite_configfiles or (),
+                                         command_line_values=dict(workflow.config_settings.config)))
+
+
 try:
-    validate_document(config, schema_name="config", file=(workflow.configfiles or ["config"])[-1])
+    validate_document(config, schema_name="config", file="config")
+    validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
+    check_workflow_config(config, file="config")
 except InputError as error:
-    _stop(error)
-validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
+    _stop(_config_error(error))
 
 RAW = Path(config["raw_dir"])
 OUT = Path(config["processed_dir"])
@@ -42,6 +52,13 @@ def _load_subjects():
 
 SUBJECTS = _load_subjects()
 SOFT_TISSUE_ROLES = {"shank": "shank_test", "thigh": "thigh_test"}
+
+
+def project_file(*parts):
+    """A file of the code's own tree, relative to the working directory: Snakemake
+    records each job's input paths, and an absolute one would make a copied or moved
+    project rerun every job that reads it ("Set of input files has changed")."""
+    return Path(os.path.relpath(Path(workflow.basedir, *parts)))
 
 
 def subject_yaml(wildcards):
