@@ -421,7 +421,11 @@ def test_quiet_standing_before_the_drop_is_no_warning(opencap, tmp_path, capsys)
     # the protocol that weighs the subject first: steady body weight, a flight, then the landing
     rewrite_mot(opencap / "DJ1_forces.mot", standing_until(0.8))
     err = run_forces(capsys, opencap, "DJ1", tmp_path / "processed", expect_error=False)
-    assert "touchdown" not in err, err
+    # no earlier impact is reported: only the note that the record starts loaded (which
+    # also reads a file trimmed inside a landing) and names the landing analysed
+    assert ": touchdown:" not in err, err
+    assert [line for line in err.splitlines() if line.startswith("warning: ")] == \
+        [line for line in err.splitlines() if ": force start: the record starts loaded" in line], err
     assert files.read_json(tmp_path / "processed" / "DJ1" / "events.json")["touchdown_s"] == pytest.approx(1.49, abs=0.01)
 
 
