@@ -10,6 +10,10 @@ extension or its written signature does not cost a recompile.
 This must run before the first ``@njit(cache=True)`` is applied. It does not
 import numba itself (numba reads the variable when it is imported), so that
 ``import model.errors`` stays cheap for the pipeline.
+
+:func:`announce_compile` says, once per process and only when the cache holds
+no compiled copy of the kernel about to run, that the next half minute is
+compilation, not a hang.
 """
 from __future__ import annotations
 
@@ -47,3 +51,26 @@ def use_source_keyed_cache() -> Path:
 
         config.reload_config()
     return folder
+
+
+COMPILE_MESSAGE = "compiling the model (once, about 25 s)"
+_announced = False
+
+
+def cache_holds(kernel) -> bool:
+    """Whether numba's cache folder holds an index for ``kernel`` (a numba dispatcher): numba
+    names it ``<module>.<function>-<line>.py<version>.nbi``."""
+    folder = Path(os.environ.get("NUMBA_CACHE_DIR") or PACKAGE / "__pycache__")
+    name = getattr(kernel, "__name__", "")
+    return folder.is_dir() and any(f".{name}-" in path.name for path in folder.rglob("*.nbi"))
+
+
+def announce_compile(kernel, *, stream=None) -> bool:
+    """Print COMPILE_MESSAGE on stderr (or ``stream``) once per process when ``kernel`` is neither
+    compiled in this process nor in the cache; returns whether it printed."""
+    global _announced
+    if _announced or getattr(kernel, "signatures", None) or cache_holds(kernel):
+        return False
+    _announced = True
+    print(COMPILE_MESSAGE, file=stream or sys.stderr, flush=True)
+    return True

@@ -15,6 +15,7 @@ import math
 import sys
 
 from model.errors import InputError
+from model.version import add_version_option
 
 # A landing's contact lasts well under 0.5 s (the seed simulates 100 ms); 10 s
 # leaves room for a settle and still stops a typo (1e9 ms) before it exhausts memory.
@@ -44,7 +45,7 @@ def check_run_size(duration_ms: float, rate_hz: float) -> None:
 
 
 def _parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m model", description=__doc__.splitlines()[0])
+    parser = add_version_option(argparse.ArgumentParser(prog="python -m model", description=__doc__.splitlines()[0]))
     commands = parser.add_subparsers(dest="command", required=True)
     run = commands.add_parser("simulate", help="simulate a drop landing and write the result table")
     run.add_argument("params", help="parameter file (YAML or JSON, docs/model-parameters.md)")
@@ -60,6 +61,8 @@ def _parser() -> argparse.ArgumentParser:
     commands.add_parser("clear-cache", help="delete the compiled numba kernels of the model package "
                                             "(rarely needed: an edit to model/ already starts a fresh "
                                             "cache; the next run recompiles, ~25 s)")
+    for subcommand in commands.choices.values():
+        add_version_option(subcommand)
     return parser
 
 

@@ -15,6 +15,7 @@ from functools import cached_property
 
 import numpy as np
 
+from model._kernel_cache import announce_compile
 from model.errors import ParameterError
 from model.integrator import STATUS_MESSAGES, integrate, integrate_batch
 from model.observables import observe
@@ -125,6 +126,7 @@ def simulate(params, /, *, variant: str = "wobbling", duration_s: float = 0.1,
     params = _as_parameters(params, initial)
     t_out = _output_times(duration_s, output_rate_hz)
     packed = pack(params, variant=variant, locked_coordinates=tuple(locked_coordinates))
+    announce_compile(integrate)
     y_out, status, steps, output_max = integrate(packed.arrays, packed.y0, t_out, float(rtol), float(atol),
                                                  float(max_step_s), int(max_steps))
     return SimulationResult(packed, params, variant, t_out, y_out, int(status), int(steps), output_max)
@@ -160,6 +162,7 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
         return indices, integrate_batch(stacked, y0s, t_out, float(rtol), float(atol),
                                         float(max_step_s), int(max_steps))
 
+    announce_compile(integrate_batch)
     with ThreadPoolExecutor(max_workers=threads) as pool:    # the kernel releases the GIL
         for indices, (y_out, status, steps, observed, output_max) in pool.map(run, chunks):
             for j, i in enumerate(indices):

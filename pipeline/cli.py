@@ -1,13 +1,18 @@
 """``python -m pipeline <command>``: the entry point Snakemake rules and people use.
 
-Each command parses its arguments and calls one adapter. Bad input ends in one
-line on stderr (``error: <file>: <field>: expected ...``) and exit status 2.
+The same commands are installed as the ``wobblingmass`` console command
+(``wobblingmass inspect FILE``). Each command parses its arguments and calls one
+adapter; ``--version`` on the command and on every subcommand prints the installed
+package's version. Bad input ends in one line on stderr (``error: <file>: <field>:
+expected ...``) and exit status 2.
 """
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
+from model.version import DISTRIBUTION, add_version_option
 from pipeline import settings
 from pipeline.errors import InputError
 
@@ -24,8 +29,16 @@ def _report_options(parser):
     parser.add_argument("--out", required=True, help="the PDF to write")
 
 
+CONSOLE_COMMAND = DISTRIBUTION       # [project.scripts] in pyproject.toml
+
+
+def _program() -> str:
+    """How the user started us, for usage lines: the console command or ``python -m pipeline``."""
+    return CONSOLE_COMMAND if os.path.basename(sys.argv[0] or "") == CONSOLE_COMMAND else "python -m pipeline"
+
+
 def build_parser() -> argparse.ArgumentParser:
-    parser = argparse.ArgumentParser(prog="python -m pipeline", description=__doc__.splitlines()[0])
+    parser = add_version_option(argparse.ArgumentParser(prog=_program(), description=__doc__.splitlines()[0]))
     commands = parser.add_subparsers(dest="command", required=True)
 
     p = commands.add_parser("inspect", help="print what a recording file holds")
@@ -239,6 +252,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--every-ms", type=float, default=10.0, help="filmstrip frame interval [ms]")
     p.add_argument("--fps", type=float, default=1000.0, help="simulated frames per second in the MP4")
     p.add_argument("--columns", type=int, default=6, help="filmstrip frames per row")
+    for subcommand in commands.choices.values():
+        add_version_option(subcommand)
     return parser
 
 

@@ -79,6 +79,27 @@ def test_diagnose_command_writes_every_job_record_without_wall_times(diagnosed):
         assert '"seconds"' not in path.read_text(), path.name
 
 
+def test_every_refit_says_where_it_is_while_it_runs(diagnosed):
+    """Progress lines on stderr (the rule's log) during each refit, not only its closing line:
+    which slot, which start of how many, and every engine iteration with its cost."""
+    _, diagnosis, stderr = diagnosed
+    lines = stderr.splitlines()
+    assert any(re.match(r"base over 0-[\d.]+ s: iteration 1: best cost \S+, \d+ evaluations, \d+\.\d s", line)
+               for line in lines)
+    refitted = [c for c in diagnosis["details"]["candidates"] if "skipped" not in c and c["slot"] != "pair"]
+    assert refitted
+    for candidate in refitted:
+        name = candidate["names"][0]
+        announced = lines.index(next(line for line in lines if re.match(rf"slot {candidate['slot'] + 1} of 3: "
+                                                                        rf"{name} \(score ", line)))
+        done = lines.index(next(line for line in lines if line.startswith(f"refit {name}: ")))
+        during = lines[announced + 1:done]
+        starts = [re.match(rf"refit {name}, start (\d+) of (\d+): at most \d+ evaluations", line) for line in during]
+        starts = [m for m in starts if m]
+        assert starts and int(starts[0].group(1)) == 1 and int(starts[-1].group(1)) == int(starts[-1].group(2))
+        assert any(re.match(rf"refit {name}, start \d+ of \d+: iteration \d+: best cost", line) for line in during)
+
+
 @pytest.mark.xfail(strict=True, reason="known failure since the 2026-12-15 recalibration (docs/diagnosis.md): the "
                    "bottoming refit lowers the held-out error by 49 % but leaves 1.23 % of the peak, above the "
                    "structure threshold of 1.18 %, so the verdict is 'unexplained' with bottoming as the partial "

@@ -49,10 +49,16 @@ def _inputs(*, apriori, fitted, fit_json, trials, touchdown, landing, grf):
     return model, fitted_model, recorded, fit_trials, (quiet if quiet.size >= 10 else None)
 
 
+def _say(line: str) -> None:
+    """One progress line on stderr (the rule's log), at once: a refit takes minutes."""
+    print(line, file=sys.stderr, flush=True)
+
+
 def _context(inputs, base_path=None, *, span_s):
     model, fitted_model, recorded, fit_trials, quiet = inputs
     if base_path is None:
-        return stage.prepare(model, fitted_model, recorded, fit_trials=fit_trials, quiet_n=quiet, span_s=span_s)
+        return stage.prepare(model, fitted_model, recorded, fit_trials=fit_trials, quiet_n=quiet, span_s=span_s,
+                             progress=_say)
     return stage.prepare(model, read_parameter_file(base_path), recorded, fit_trials=fit_trials, quiet_n=quiet,
                          span_s=span_s, max_evaluations=1)
 
@@ -74,7 +80,7 @@ def _stored(candidate):
 
 def diagnose_refit(*, span_s, base, ranking, slot, out, params_out, **inputs):
     context = _context(_inputs(**inputs), base, span_s=span_s)
-    record = stage.refit_slot(context, files.read_json(ranking), slot=slot)
+    record = stage.refit_slot(context, files.read_json(ranking), slot=slot, progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
@@ -82,7 +88,7 @@ def diagnose_refit(*, span_s, base, ranking, slot, out, params_out, **inputs):
 def diagnose_pair(*, span_s, base, ranking, singles, calibration, out, params_out, **inputs):
     context = _context(_inputs(**inputs), base, span_s=span_s)
     record = stage.pair_slot(context, files.read_json(ranking), [files.read_json(p) for p in singles],
-                             thresholds=thresholds(calibration))
+                             thresholds=thresholds(calibration), progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
@@ -103,7 +109,8 @@ def diagnose_conclude(*, ranking, singles, pair, calibration, grf, fitted, out, 
     weight = read_parameter_file(fitted).body_weight_n
     label = diagnosis["extension"] if isinstance(diagnosis["extension"], str) else " + ".join(diagnosis["extension"] or [])
     files.write_figure(figure, before_after_figure(ranked["base"], chosen, recorded, body_weight_n=weight,
-                                                   label=label, verdict=diagnosis["verdict"]))
+                                                   label=label, verdict=diagnosis["verdict"],
+                                                   locations=ranked.get("locations")))
     print(diagnosis["finding"])
 
 

@@ -125,12 +125,15 @@ def sha256_of(path) -> str:
     return digest.hexdigest()
 
 
-def write_pdf(path, figures, /, *, metadata: dict | None = None) -> None:
+def write_pdf(path, figures, /, *, metadata: dict | None = None, outline=()) -> None:
     """Matplotlib figures as the pages of one PDF, byte-identical on reruns: no
     creation date or producer stamp, TrueType fonts embedded (pdf.fonttype 42) so
-    the text stays extractable."""
+    the text stays extractable; ``outline``: (title, 0-based page) bookmarks
+    (pipeline.report.outline)."""
     import matplotlib
     from matplotlib.backends.backend_pdf import PdfPages
+
+    from pipeline.report.outline import add_outline
 
     info = {"CreationDate": None, "ModDate": None, "Producer": None, "Creator": "wobblingmass", **(metadata or {})}
     umask = os.umask(0)
@@ -139,4 +142,6 @@ def write_pdf(path, figures, /, *, metadata: dict | None = None) -> None:
         with PdfPages(tmp, metadata=info) as pdf:
             for figure in figures:
                 pdf.savefig(figure)
+        if outline:
+            Path(tmp).write_bytes(add_outline(Path(tmp).read_bytes(), outline))
         os.chmod(tmp, 0o666 & ~umask)      # a report is for reading: not mkstemp's owner-only mode

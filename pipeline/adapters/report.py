@@ -147,8 +147,8 @@ def subject_report(*, subject, processed_dir, inputs, config_json, git_commit, o
     from pipeline.report import subject_report as pages
 
     data = load_subject_data(subject, processed_dir, inputs)
-    files.write_pdf(out, pages(data, _run_info(config_json, git_commit)),
-                    metadata={"Title": f"Validation report: {data.name}"})
+    report = pages(data, _run_info(config_json, git_commit))
+    files.write_pdf(out, report, metadata={"Title": f"Validation report: {data.name}"}, outline=report.outline)
 
 
 def summary_report(*, subjects, processed_dirs, inputs, config_json, git_commit, out):
@@ -158,5 +158,5 @@ def summary_report(*, subjects, processed_dirs, inputs, config_json, git_commit,
     if len(subjects) != len(processed_dirs):
         raise InputError(None, "--processed-dirs", f"one folder per subject ({len(subjects)})", len(processed_dirs))
     data = [load_subject_data(s, d, inputs) for s, d in zip(subjects, processed_dirs)]
-    files.write_pdf(out, pages(data, _run_info(config_json, git_commit)),
-                    metadata={"Title": "Validation summary across subjects"})
+    report = pages(data, _run_info(config_json, git_commit))
+    files.write_pdf(out, report, metadata={"Title": "Validation summary across subjects"}, outline=report.outline)

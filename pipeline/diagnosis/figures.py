@@ -1,16 +1,45 @@
 """Before/after figures for the report's "What is missing" section: per
 held-out trial, the recorded vertical GRF against the base model and the
-base plus the finding (top), and both residuals (bottom), in body weights."""
+base plus the finding (top), and both residuals (bottom), in body weights.
+The residual panel carries what the locate step found on the base residual:
+the analysis windows (shaded, named), the change points of its mean (dotted
+lines) and the segment means between them (a step line)."""
 from __future__ import annotations
 
 import numpy as np
 
+from pipeline.diagnosis.locate import WINDOWS_S
+
+WINDOW_SHADES = ("0.93", "1.0")     # alternate windows shaded, so each one's extent reads at a glance
+
+
+def draw_location(axes, location: dict, /, *, span_ms) -> None:
+    """The windows, change points and segment means of one locate() record on ``axes``
+    (time in ms, residual in BW as the record carries it)."""
+    transform = axes.get_xaxis_transform()
+    for k, (name, (start, end)) in enumerate(WINDOWS_S.items()):
+        a, b = 1000.0 * start, min(1000.0 * end, span_ms[1])
+        if a >= span_ms[1]:
+            continue
+        axes.axvspan(a, b, color=WINDOW_SHADES[k % 2], zorder=0, lw=0)
+        axes.text(0.5 * (a + b), 0.98, f"{name} ms", transform=transform, ha="center", va="top", fontsize=7,
+                  color="0.35")
+    for k, point in enumerate(location.get("change_points_s") or []):
+        axes.axvline(1000.0 * point, color="0.25", ls=":", lw=0.9, label="change point of the mean" if k == 0 else None)
+    segments = location.get("segments") or []
+    if segments:
+        edges = [1000.0 * s["start_s"] for s in segments] + [1000.0 * segments[-1]["end_s"]]
+        means = [s["mean"] for s in segments]
+        axes.stairs(means, edges, color="tab:green", lw=1.2, baseline=None, label="segment mean (base)")
+
 
 def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, recorded: dict, /, *,
-                        body_weight_n: float, label: str, verdict: str):
+                        body_weight_n: float, label: str, verdict: str, locations: dict | None = None):
     """A matplotlib Figure. ``diagnosis_before`` / ``_after``: {"series": {trial: {time_s,
     residual_n}}} (the held-out residuals, recorded minus model [N]); ``recorded``: trial ->
-    (time_s, grf_n) as recorded; ``label``: the finding's extension name (or the verdict)."""
+    (time_s, grf_n) as recorded; ``label``: the finding's extension name (or the verdict);
+    ``locations``: the ranking's locate() record per trial (windows, change points, segments of
+    the base residual in BW), drawn on the residual panel where given."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -26,6 +55,9 @@ def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, re
         r0 = np.asarray(before["residual_n"])
         top.plot(t, grf / body_weight_n, color="black", lw=1.6, label="recorded")
         top.plot(t, (grf - r0) / body_weight_n, color="tab:blue", lw=1.1, label="base model")
+        location = (locations or {}).get(trial)
+        if location is not None:
+            draw_location(bottom, location, span_ms=(float(t[0]), float(t[-1])))
         bottom.plot(t, r0 / body_weight_n, color="tab:blue", lw=1.1, label="base model")
         if diagnosis_after is not None:
             r1 = np.asarray(diagnosis_after["series"][trial]["residual_n"])
@@ -36,7 +68,9 @@ def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, re
         top.set_ylabel("vertical GRF [BW]")
         bottom.set_ylabel("recorded - model [BW]")
         bottom.set_xlabel("time after touchdown [ms]")
+        bottom.set_xlim(float(t[0]), float(t[-1]))
         top.legend(fontsize=8)
+        bottom.legend(fontsize=7, loc="lower right")
     figure.suptitle(f"Diagnosis: {verdict}" + (f" ({label})" if diagnosis_after is not None else ""))
     figure.tight_layout()
     return figure

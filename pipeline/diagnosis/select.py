@@ -90,12 +90,13 @@ def mean_rms(metrics: dict, window: str = "span") -> float:
 
 def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_out, objective: Objective,
           rate_hz: float, noise_n: float, shifts: dict | None = None,
-          max_evaluations: int = REFIT_EVALUATIONS) -> dict:
+          max_evaluations: int = REFIT_EVALUATIONS, progress=None) -> dict:
     """The base (fitted ModelParameters) plus the extensions ``names`` refitted and scored.
 
     probes: name -> the probe record (values of the best shape, size_factor); base_free,
     priors: the fit stage's FreeParameters and Priors (without time shifts); shifts: the base's
-    fitted time shifts (trial name -> s), where the refit starts them."""
+    fitted time shifts (trial name -> s), where the refit starts them; progress: a callable
+    taking one line per start and per iteration of the engine (None: silent)."""
     mapping = base.to_mapping()
     starts = {}
     for name in names:
@@ -107,7 +108,14 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
         starts[name] = values
     grids = [outer_grid(name, starts[name][EXTENSIONS[name].size], EXTENSIONS[name]) for name in names]
     best = None
-    for combo in _product(grids):
+    combos = list(_product(grids))
+    title = " + ".join(names)
+    for number, combo in enumerate(combos, start=1):
+        where = f"refit {title}, start {number} of {len(combos)}"
+        say = None if progress is None else (lambda line, where=where: progress(f"{where}: {line}"))
+        if say is not None:
+            outer = ", ".join(f"{key} {value:.3g}" for part in combo for key, value in part.items())
+            say(f"at most {max_evaluations} evaluations" + (f" ({outer})" if outer else ""))
         extended = mapping
         for name, outer in zip(names, combo):
             extended = EXTENSIONS[name].apply(extended, **{**starts[name], **outer})
@@ -121,7 +129,7 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
                      objective=Objective(grf_windows=objective.grf_windows, grf_unit_fraction=objective.grf_unit_fraction,
                                          angle_tolerance_deg=objective.angle_tolerance_deg, priors=tuple(priors),
                                          variant=objective.variant),
-                     max_evaluations=max_evaluations)
+                     max_evaluations=max_evaluations, progress=say)
         if best is None or result.cost < best[0].cost:
             best = (result, combo, len(added) + sum(len(o) for o in combo))
     result, combo, k = best

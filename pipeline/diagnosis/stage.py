@@ -58,10 +58,11 @@ class Context:
 
 
 def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: StagedOptions = StagedOptions(),
-            span_s: float = SPAN_S, max_evaluations: int = 40) -> Context:
+            span_s: float = SPAN_S, max_evaluations: int = 40, progress=None) -> Context:
     """The base refitted over the diagnosis span from the fit stage's parameters (the fit stage's
     free parameters, bounds and priors, the fit trials' time shifts; one engine call): its
-    residuals and Jacobian; the trial split."""
+    residuals and Jacobian; the trial split. ``progress``: a callable taking one line per
+    engine iteration (None: silent)."""
     trials = list(trials)
     chosen = [t for t in trials if t.name in set(fit_trials)]
     held_out = [t for t in trials if t.name not in set(fit_trials)]
@@ -90,7 +91,8 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
     starts = {t.name: shift_only(fitted, t, grf_windows=objective.grf_windows,
                                  grf_unit_fraction=objective.grf_unit_fraction) for t in chosen}
     base_fit = fit(fitted, free=free + time_shift_parameters(chosen, starts=starts), trials=chosen,
-                   objective=objective, max_evaluations=max_evaluations)
+                   objective=objective, max_evaluations=max_evaluations,
+                   progress=None if progress is None else (lambda line: progress(f"base over 0-{span_s:g} s: {line}")))
     shifts = {t.name: float(base_fit.values.get(f"time_shift_s.{t.name}", 0.0)) for t in chosen}
     rate = OUTPUT_OVERSAMPLING / min(t.sample_interval_s for t in trials)
     return Context(apriori, base_fit.params, chosen, held_out, objective, free, list(priors), base_fit, shifts,
@@ -145,11 +147,11 @@ def rank(context: Context) -> dict:
             "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out]}
 
 
-def _candidate(context: Context, ranking: dict, names: list) -> dict:
+def _candidate(context: Context, ranking: dict, names: list, progress=None) -> dict:
     probes = {r["name"]: r for r in ranking["ranked"]}
     result = refit(context.base, names, probes=probes, base_free=context.free, priors=context.priors,
                    fit_trials=context.fit_trials, shifts=context.shifts, held_out=context.held_out, objective=context.objective,
-                   rate_hz=context.rate_hz, noise_n=ranking["noise"]["plate_noise_n"])
+                   rate_hz=context.rate_hz, noise_n=ranking["noise"]["plate_noise_n"], progress=progress)
     summary = _summary(result["held_out"])
     base = ranking["base"]
     return {"names": list(names), "values": result["values"], **summary,
@@ -160,14 +162,16 @@ def _candidate(context: Context, ranking: dict, names: list) -> dict:
             "seconds": result["fit"].seconds, "params": result["params"].to_mapping()}
 
 
-def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_K) -> dict:
+def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_K, progress=None) -> dict:
     """The refit of the extension ranked ``slot`` (0-based) by the probe, or a 'not ranked high
-    enough' record when ``slot`` >= top or the probe ranked fewer."""
+    enough' record when ``slot`` >= top or the probe ranked fewer; ``progress``: as for refit."""
     ranked = [r for r in ranking["ranked"] if r["score"] > 0]
     if slot >= top or slot >= len(ranked):
         return {"slot": slot, "skipped": f"not ranked high enough (slot {slot + 1} of {top}; "
                                          f"{len(ranked)} extensions with a positive score)"}
-    return {"slot": slot, **_candidate(context, ranking, [ranked[slot]["name"]])}
+    if progress is not None:
+        progress(f"slot {slot + 1} of {top}: {ranked[slot]['name']} (score {ranked[slot]['score']:.2f})")
+    return {"slot": slot, **_candidate(context, ranking, [ranked[slot]["name"]], progress)}
 
 
 def explains(candidate: dict, ranking: dict, thresholds: dict) -> bool:
@@ -175,7 +179,8 @@ def explains(candidate: dict, ranking: dict, thresholds: dict) -> bool:
             and candidate["structure_after"] <= thresholds["structure_threshold_percent"])
 
 
-def pair_slot(context: Context, ranking: dict, singles: list, /, *, thresholds: dict | None = None) -> dict:
+def pair_slot(context: Context, ranking: dict, singles: list, /, *, thresholds: dict | None = None,
+              progress=None) -> dict:
     """The two singles with the largest held-out reduction refitted together; a 'not needed'
     record when a single extension explains the residual (with ``thresholds``; None: always
     refit, as the benchmark does so that the thresholds can be applied afterwards)."""
@@ -189,7 +194,9 @@ def pair_slot(context: Context, ranking: dict, singles: list, /, *, thresholds: 
         return {"slot": "pair", "skipped": "fewer than two refitted extensions"}
     best = sorted(done, key=lambda s: -s["reduction"])[:2]
     names = [best[0]["names"][0], best[1]["names"][0]]
-    return {"slot": "pair", **_candidate(context, ranking, names)}
+    if progress is not None:
+        progress(f"pair: {' + '.join(names)}")
+    return {"slot": "pair", **_candidate(context, ranking, names, progress)}
 
 
 def _mismatch(ranking: dict) -> dict:

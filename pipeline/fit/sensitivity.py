@@ -8,7 +8,8 @@ ride on whatever ripple is there). Changes in % of the unperturbed value.
 * One at a time: each item x 0.8 and x 1.2 (its tied addresses with it).
 * Morris elementary effects (SALib; Morris 1991, Campolongo et al. 2007
   mu*): every item within the same +-20 %, 4 levels, ``trajectories``
-  trajectories, seeded; mu* in % of the unperturbed output. It catches what
+  trajectories, seeded; mu* and sigma (the spread of the elementary
+  effects: interactions and nonlinearity) in % of the unperturbed output. It catches what
   one-at-a-time misses (interactions, non-monotone effects); where its
   ranking differs from the one-at-a-time ranking, both are reported.
 
@@ -106,7 +107,7 @@ def one_at_a_time(params, items, /) -> tuple[np.ndarray, pd.DataFrame]:
 
 def morris(params, items, /, *, base, trajectories: int = DEFAULT_TRAJECTORIES,
            seed: int = DEFAULT_SEED) -> pd.DataFrame:
-    """mu* [% of the baseline] of peak and late GRF per item (SALib Morris)."""
+    """mu* and sigma [% of the baseline] of peak and late GRF per item (SALib Morris)."""
     from SALib.analyze import morris as analyze
     from SALib.sample import morris as sample
 
@@ -116,10 +117,13 @@ def morris(params, items, /, *, base, trajectories: int = DEFAULT_TRAJECTORIES,
     Y = _simulate(_scaled_sets(params, items, X))
     Y = np.where(np.isfinite(Y), Y, base)            # a failed run counts as no effect (flagged by the caller)
     out = {"address": problem["names"]}
-    for k, name in ((0, "morris_mu_star_peak"), (1, "morris_mu_star_80ms")):
+    for k, output in ((0, "peak"), (1, "80ms")):
         result = analyze.analyze(problem, X, 100.0 * (Y[:, k] - base[k]) / base[k], num_levels=MORRIS_LEVELS,
                                  seed=seed)
-        out[name] = np.asarray(result["mu_star"], dtype=float)
+        out[f"morris_mu_star_{output}"] = np.asarray(result["mu_star"], dtype=float)
+        # sigma, the spread of the elementary effects: large against mu* when an item acts
+        # through interactions or nonlinearly (Campolongo, Cariboni & Saltelli 2007)
+        out[f"morris_sigma_{output}"] = np.asarray(result["sigma"], dtype=float)
     return pd.DataFrame(out)
 
 

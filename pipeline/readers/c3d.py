@@ -295,6 +295,44 @@ def _kistler(signals, origin_k, length):
     return force, moment
 
 
+def _cop_polynomial(params, k):
+    """Plate ``k``'s 12 FPCOPPOLY coefficients (Px1..Px6, Py1..Py6) in the file's order, or
+    None when the file has none or all are zero (no correction)."""
+    poly = np.asarray(_param(params, "FORCE_PLATFORM", "FPCOPPOLY", []), float)
+    flat = np.ravel(poly, order="F")                 # ezc3d returns C3D arrays first index fastest
+    if flat.size == 0 or not np.any(flat[12 * k:12 * (k + 1)] != 0):
+        return None
+    if flat.size < 12 * (k + 1) or not np.all(np.isfinite(flat[12 * k:12 * (k + 1)])):
+        raise InputError(None, "FORCE_PLATFORM:FPCOPPOLY", f"12 finite coefficients for plate {k + 1}",
+                         f"{flat.size} values")
+    return flat[12 * k:12 * (k + 1)]
+
+
+def kistler_cop_corrected(wrench, coefficients, /, *, length_m):
+    """A TYPE-3 wrench (:func:`transducer_wrench`) with Kistler's COP correction applied.
+
+    Kistler's polynomial (the correction BioWare applies and ezc3d ports; coefficients
+    per plate model and serial number, C3D User Guide FORCE_PLATFORM:FPCOPPOLY), with
+    x, y the COP in the plate frame from the surface centre, in POINT:UNITS::
+
+        dx = (Px1 y^4 + Px2 y^2 + Px3) x^3 + (Px4 y^4 + Px5 y^2 + Px6) x,   x' = x - dx
+        dy = (Py1 x^4 + Py2 x^2 + Py3) y^3 + (Py4 x^4 + Py5 x^2 + Py6) y,   y' = y - dy
+
+    The free moment is taken about the corrected COP; force and moment stay as measured
+    (ezc3d does the same). ``length_m``: metres per POINT:UNITS length."""
+    rotation = plate_rotation(wrench["corners_m"])
+    centre, up = wrench["centre_m"], wrench["vertical_axis"]
+    local = (wrench["cop_m"] - centre) @ rotation / length_m
+    x, y = local[:, 0], local[:, 1]
+    px, py = coefficients[:6], coefficients[6:]
+    dx = (px[0] * y ** 4 + px[1] * y ** 2 + px[2]) * x ** 3 + (px[3] * y ** 4 + px[4] * y ** 2 + px[5]) * x
+    dy = (py[0] * x ** 4 + py[1] * x ** 2 + py[2]) * y ** 3 + (py[3] * x ** 4 + py[4] * x ** 2 + py[5]) * y
+    corrected = np.column_stack([x - dx, y - dy, np.zeros_like(x)]) * length_m
+    force, moment = wrench["force_n"] @ rotation, wrench["moment_nm"] @ rotation     # plate frame, about the centre
+    free = moment[:, 2] - (corrected[:, 0] * force[:, 1] - corrected[:, 1] * force[:, 0])
+    return {**wrench, "cop_m": centre + corrected @ rotation.T, "free_up_nm": free * rotation[up, 2]}
+
+
 def _type1(signals, corners_m, f_scale, length, m_scale):
     """TYPE-1 plate: Fx Fy Fz, COP x y (plate frame, from the surface centre, in
     POINT:UNITS), Tz; returned in the form of :func:`transducer_wrench`."""
@@ -359,19 +397,19 @@ def _plates(params, analogs, analog_time, length, force_convention, cop_min_forc
             matrix = matrix[:, :, k] if matrix.ndim == 3 else matrix.reshape(6, 6)
             signals = signals @ matrix.T                 # C3D guide TYPE-4: out = CAL · in
         o = _origin(origin[:, k], kind, k, notes) * length
-        poly = np.asarray(_param(params, "FORCE_PLATFORM", "FPCOPPOLY", []), float)
-        if kind == 3 and poly.size >= 12 * (k + 1) and np.any(poly.ravel()[12 * k:12 * (k + 1)] != 0):
-            # Kistler's COP correction polynomial: not implemented here, and a COP without
-            # it is off by millimetres with no sign of it, so refuse rather than guess
-            raise InputError(None, "FORCE_PLATFORM:FPCOPPOLY", f"no COP correction polynomial for plate "
-                             f"{k + 1} (not supported)", "non-zero coefficients")
+        poly = _cop_polynomial(params, k) if kind == 3 else None
         if kind == 3:
             force, moment = _kistler(signals * f_scale, origin[:, k], length)
             notes.append(f"plate{k + 1}: TYPE 3 (Kistler), sensor offsets a = {abs(origin[0, k]) * length:g} m, "
                          f"b = {abs(origin[1, k]) * length:g} m, surface {abs(o[2]):g} m above the sensors")
         else:
             force, moment = signals[:, :3] * f_scale, signals[:, 3:] * m_scale
-        wrenches.append(transducer_wrench(force, moment, corners_m=corners_m, origin_m=o))
+        wrench = transducer_wrench(force, moment, corners_m=corners_m, origin_m=o)
+        if poly is not None:
+            wrench = kistler_cop_corrected(wrench, poly, length_m=length)
+            notes.append(f"plate{k + 1}: Kistler COP correction FORCE_PLATFORM:FPCOPPOLY applied (COP in "
+                         "POINT:UNITS, as ezc3d); free moment about the corrected COP, force and moment as measured")
+        wrenches.append(wrench)
     sign, note = subject_sign([w["force_n"][:, w["vertical_axis"]] for w in wrenches],
                               convention=force_convention)
     notes.append(note)

@@ -1,7 +1,11 @@
 """Section 6, GRF fit: the seed's Figure 2 (vertical GRF in body weights against
 time), every landing and the wobbling, rigid and rigid-legs models, with the fit
-metrics beside the seed's (peak 1.2 %, RMS 5 % over 0-15 ms, 12 % over 0-40 ms)."""
+metrics beside the seed's (peak 1.2 %, RMS 5 % over 0-15 ms, 12 % over 0-40 ms);
+then what the fit did not use: the horizontal GRF and the centre of pressure's
+forward travel, measured against the model."""
 from __future__ import annotations
+
+import numpy as np
 
 from pipeline.landing_plot import draw_grf
 from pipeline.report import fmt
@@ -36,6 +40,71 @@ def model_curve(simulation, body_weight_n, *, shift_s: float = 0.0):
     """A simulation's vertical GRF [BW] on the plate's clock (model contact at -shift_s)."""
     return simulation.assign(vertical_bw=simulation["grf_y_n"] / body_weight_n,
                              time_from_touchdown_s=simulation["time_from_touchdown_s"] - shift_s)
+
+
+def forward_horizontal(kinematics: dict | None):
+    """The subject's forward direction in the lab, made horizontal (unit 3-vector), from a trial's
+    landing_kinematics.json ``sagittal_frame`` (forward_lab, up_lab); None without it."""
+    frame = (kinematics or {}).get("sagittal_frame") or {}
+    if frame.get("forward_lab") is None or frame.get("up_lab") is None:
+        return None
+    forward, up = np.asarray(frame["forward_lab"], float), np.asarray(frame["up_lab"], float)
+    up = up / np.linalg.norm(up)
+    forward = forward - (forward @ up) * up
+    return forward / np.linalg.norm(forward)
+
+
+def cop_travel_m(cop, /):
+    """A centre of pressure's travel [m] from its first defined (finite) sample: ``cop`` is a
+    signed position along one axis per sample, NaN where the COP is undefined."""
+    cop = np.asarray(cop, float)
+    defined = np.flatnonzero(np.isfinite(cop))
+    return cop - cop[defined[0]] if defined.size else cop
+
+
+def measured_cop_travel_m(table, forward) -> np.ndarray:
+    """A landing's recorded COP travel forward [m] (landing_grf.csv's lab cop_x_m..cop_z_m along
+    the horizontal ``forward``), from its first defined sample after touchdown; NaN before."""
+    cop = table[["cop_x_m", "cop_y_m", "cop_z_m"]].to_numpy() @ forward
+    after = table["time_from_touchdown_s"].to_numpy() >= 0.0
+    return np.where(after, cop_travel_m(np.where(after, cop, np.nan)), np.nan)
+
+
+def horizontal_axes(axes, measured: dict, models: dict, forward: dict, /, *, body_weight_n: float,
+                    styles: dict) -> dict:
+    """Horizontal GRF [BW] (``axes[0]``) and COP travel forward [cm] (``axes[1]``) of each landing
+    (``measured``: trial -> landing_grf rows) and its model (``models``: trial -> (simulation table,
+    time shift [s])); ``forward``: trial -> the horizontal forward unit vector, or None (then the
+    recorded horizontal force is its magnitude and there is no COP travel). Returns
+    {"signed": trials with a forward direction, "unsigned": those without}."""
+    said = {"signed": [], "unsigned": []}
+    for k, (trial, table) in enumerate(measured.items()):
+        t_ms = 1e3 * table["time_from_touchdown_s"].to_numpy()
+        keep = (t_ms >= SPAN_MS[0]) & (t_ms <= SPAN_MS[1])
+        style = styles.get(trial, {"color": "0.15"})
+        signed = forward.get(trial) is not None
+        said["signed" if signed else "unsigned"].append(trial)
+        axes[0].plot(t_ms[keep], table["horizontal_bw"].to_numpy()[keep], label=trial if signed else
+                     f"{trial} (magnitude: forward unknown)", **style)
+        if signed:
+            travel = measured_cop_travel_m(table, forward[trial])
+            axes[1].plot(t_ms[keep], 100.0 * travel[keep], label=trial, **style)
+        if trial in models:
+            simulation, shift = models[trial]
+            m_ms = 1e3 * (simulation["time_from_touchdown_s"].to_numpy() - shift)
+            inside = (m_ms >= SPAN_MS[0]) & (m_ms <= SPAN_MS[1])
+            colour = {"color": f"C{k % 8}", **VARIANT_STYLE["wobbling"]}
+            axes[0].plot(m_ms[inside], simulation["grf_x_n"].to_numpy()[inside] / body_weight_n,
+                         label=f"{trial} model", **colour)
+            axes[1].plot(m_ms[inside], 100.0 * cop_travel_m(simulation["cop_x_m"].to_numpy())[inside],
+                         label=f"{trial} model", **colour)
+    for panel in axes:
+        panel.axhline(0.0, color="0.5", lw=0.5)
+    axes[0].set_ylabel("Horizontal GRF, forward (BW)")
+    axes[1].set_ylabel("COP travel forward (cm)")
+    axes[1].set_xlabel("Time from touchdown (ms)")
+    axes[0].legend(ncol=2)
+    return said
 
 
 def metric_rows(summary: dict) -> list:
@@ -142,6 +211,21 @@ def add(doc, subject: SubjectData, run) -> list:
                   title="How the fit went", note="Cost: the fit stage's objective, half the sum of squared weighted "
                   "residuals (dimensionless)." + (f" Stopped: {summary['stop_reason']}." if summary.get("stop_reason")
                                                   else ""))
+    forward = {trial: forward_horizontal(subject.trials[trial].kinematics if trial in subject.trials else None)
+               for trial in measured}
+    models = {trial: (fit.simulations[(trial, "wobbling")], time_shift_s(summary, trial)) for trial in measured
+              if (trial, "wobbling") in fit.simulations and "grf_x_n" in fit.simulations[(trial, "wobbling")]}
+    axes = doc.figure(5.6, nrows=2, sharex=True, caption=(
+        "What the fit did not use. Top: horizontal ground reaction force along the subject's forward direction "
+        "(positive forward, on the subject), each landing (black) and its wobbling-mass model (colour). Bottom: the "
+        "centre of pressure's travel forward from its first defined sample after touchdown (the plate's COP is "
+        "undefined below its force threshold; the model's from first contact). Look at the sign and size of the "
+        "braking force in the first 40 ms and at whether the model's COP travels as far and as fast as the "
+        "recorded one."))
+    said = horizontal_axes(axes, measured, models, forward, body_weight_n=weight, styles=styles)
+    if said["unsigned"]:
+        absent.append("COP travel and signed horizontal GRF for " + ", ".join(said["unsigned"]) +
+                      " (landing_kinematics.json: no forward direction)")
     warnings = summary.get("warnings") or []
     if warnings:
         doc.heading("Warnings from the fit stage")

@@ -105,6 +105,15 @@ class Section:
     page: int            # 1-based
 
 
+class Pages(list):
+    """The finished pages (matplotlib figures, in order) and their ``outline``: one
+    (title, 0-based page) bookmark per section, for the PDF writer."""
+
+    def __init__(self, pages, /, *, outline=()):
+        super().__init__(pages)
+        self.outline = list(outline)
+
+
 class Document:
     """Pages of one report. ``header``: the running header of every page."""
 
@@ -329,7 +338,7 @@ class Document:
         axes.set_axis_off()
 
     # --- finishing ------------------------------------------------------
-    def finish(self, *, contents: bool = True) -> list[Figure]:
+    def finish(self, *, contents: bool = True) -> Pages:
         """Stamp header and page numbers; if ``contents``, the section list goes on page 1
         below whatever page 1 already holds (the caller leaves room with :meth:`contents_room`)."""
         if self._pending:
@@ -347,7 +356,7 @@ class Document:
                 page.text(self._fx(PAGE_IN[0] - MARGIN_IN["right"]), self._fy(y), f"page {section.page}",
                           fontsize=9, va="top", ha="right", color=INK)
                 y += line_height_in(9) + 0.02
-        return self.pages
+        return Pages(self.pages, outline=[(f"{s.number}. {s.title}", s.page - 1) for s in self.sections])
 
     _contents_at = None
 

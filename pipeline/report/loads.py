@@ -1,12 +1,14 @@
 """Section 7, loads: the seed's Table 5 (peak joint torques and vertical joint
-reaction forces), wobbling against rigid and rigid-legs, with the % reduction."""
+reaction forces), wobbling against rigid and rigid-legs, with the % reduction,
+and the torques and vertical joint reaction forces over the landing, the three
+variants on one axis per joint."""
 from __future__ import annotations
 
 import numpy as np
 
 from pipeline.report import fmt
 from pipeline.report.data import JOINTS, SEED, VARIANTS, SubjectData
-from pipeline.report.grf import LABEL
+from pipeline.report.grf import LABEL, VARIANT_STYLE
 
 TITLE = "Joint loads (Table 5)"
 
@@ -45,19 +47,30 @@ def seed_rows() -> list:
     return rows
 
 
-def bar_axes(axes, table5) -> None:
-    by = table5.set_index(["variant", "joint"])
-    x = np.arange(len(JOINTS))
-    width = 0.8 / len(VARIANTS)
-    for panel, (column, label) in zip(axes, (("peak_torque_n_m", "|Peak joint torque| (N m)"),
-                                             ("peak_vertical_jrf_n", "Peak vertical joint reaction force (N)"))):
-        for k, variant in enumerate(VARIANTS):
-            values = [abs(by.loc[(variant, j), column]) if (variant, j) in by.index else np.nan for j in JOINTS]
-            panel.bar(x + (k - 1) * width, values, width, label=LABEL[variant], color=f"C{k}")
-        panel.set_xticks(x, JOINTS)
-        panel.set_xlabel("Joint")
-        panel.set_ylabel(label)
+LOAD_COLUMNS = (("torque_{joint}_n_m", "torque (N m)"), ("jrf_{joint}_y_n", "vertical JRF (N)"))
+
+
+def time_series_axes(axes, simulations: dict, /) -> int:
+    """Joint torque (left column) and vertical joint reaction force (right) of each joint (rows:
+    ankle, knee, hip) against time from the model's contact [ms], one line per variant;
+    ``simulations``: variant -> simulation table (docs/glossary.md columns). Returns the lines drawn."""
+    drawn = 0
+    for row, joint in enumerate(JOINTS):
+        for col, (template, unit) in enumerate(LOAD_COLUMNS):
+            panel, column = axes[len(LOAD_COLUMNS) * row + col], template.format(joint=joint)
+            for k, variant in enumerate(VARIANTS):
+                table = simulations.get(variant)
+                if table is None or column not in table:
+                    continue
+                panel.plot(1e3 * table["time_from_touchdown_s"].to_numpy(), table[column].to_numpy(),
+                           color=f"C{k}", label=LABEL[variant], **VARIANT_STYLE[variant])
+                drawn += 1
+            panel.axhline(0.0, color="0.5", lw=0.5)
+            panel.set_ylabel(f"{joint} {unit}")
+            if row == len(JOINTS) - 1:
+                panel.set_xlabel("Time from model contact (ms)")
     axes[0].legend()
+    return drawn
 
 
 def add(doc, subject: SubjectData, run) -> list:
@@ -82,8 +95,17 @@ def add(doc, subject: SubjectData, run) -> list:
     doc.table(["joint", "wobbling torque (N m)", "wobbling vertical force (N)", "rigid torque (N m)",
                "rigid vertical force (N)", "torque reduction (%)", "force reduction (%)"], seed_rows(),
               title="Seed (Pain & Challis 2006) Table 5, reductions computed from it")
-    axes = doc.figure(2.8, ncols=2, caption=(
-        "Peak joint loads per variant. Look for the rigid bars standing above the wobbling ones at every joint (the "
-        "seed: up to nearly 50 % lower with wobbling masses) and for where rigid legs alone recover most of it."))
-    bar_axes(axes, table5)
+    fit_trial = (fit.summary or {}).get("fit_trial")
+    simulations = {variant: table for (trial, variant), table in fit.simulations.items() if trial == fit_trial}
+    if not simulations:
+        doc.notice(f"the fit stage wrote no simulation of the fitted trial ({fit_trial or 'not named in fit.json'}) "
+                   "under fit/simulation/: no joint loads over time.")
+        return ["joint loads over time (fit/simulation/): no simulation of the fitted trial"]
+    axes = doc.figure(6.6, nrows=len(JOINTS), ncols=len(LOAD_COLUMNS), hspace_in=0.45, sharex=True, caption=(
+        f"Joint torques (left; clockwise positive on the distal segment) and vertical joint reaction forces (right; "
+        f"proximal on distal segment) over {fit_trial}'s simulated landing, wobbling against rigid and rigid legs "
+        "with the same fitted parameters. Look for the rigid curves' higher, earlier and narrower peaks in the first "
+        "tens of ms (the seed: up to nearly 50 % lower with wobbling masses), for where rigid legs alone already "
+        "recover most of the difference, and for what follows the peak: the wobbling masses' later load."))
+    time_series_axes(axes, simulations)
     return []

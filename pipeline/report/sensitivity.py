@@ -1,6 +1,8 @@
 """Section 8, sensitivity and uncertainty: a tornado chart of the one-at-a-time
-±20 % changes, each fitted parameter with its uncertainty, the correlations
-between fitted parameters and the pairs that trade off, what the data cannot pin down."""
+±20 % changes, the Morris mu*-sigma plane (how much each item matters, and how
+much of it through interactions or nonlinearity), each fitted parameter with its
+uncertainty, the correlations between fitted parameters and the pairs that trade
+off, what the data cannot pin down."""
 from __future__ import annotations
 
 import numpy as np
@@ -11,6 +13,10 @@ from pipeline.report.layout import TEXT_WIDTH_IN
 
 TITLE = "Sensitivity and uncertainty"
 TORNADO_ROWS = 12
+MORRIS_LABELS = 6          # items named on the mu*-sigma plane: the largest mu*
+# sigma / mu* guide lines (Garcia Sanchez et al. 2014, Energy and Buildings 68: below 0.1 almost
+# linear, 0.1-0.5 monotonic, 0.5-1 almost monotonic, above 1 non-linear or interacting)
+MORRIS_RATIOS = (0.1, 0.5, 1.0)
 
 
 def tornado_axes(axes, sensitivity, *, prefix: str, label: str) -> None:
@@ -25,6 +31,32 @@ def tornado_axes(axes, sensitivity, *, prefix: str, label: str) -> None:
     axes.axvline(0.0, color="0.3", lw=0.6)
     axes.set_xlabel(label)
     axes.grid(axis="y", alpha=0)
+
+
+def morris_axes(axes, sensitivity, *, output: str, label: str) -> list:
+    """The Morris plane of one output: sigma against mu* per item [% of the unperturbed output],
+    the sigma / mu* guide lines, the MORRIS_LABELS largest mu* named. Returns the named items."""
+    mu, sigma = f"morris_mu_star_{output}", f"morris_sigma_{output}"
+    table = sensitivity[np.isfinite(sensitivity[mu]) & np.isfinite(sensitivity[sigma])]
+    fitted = table["kind"] != "a_priori"
+    axes.scatter(table[mu][fitted], table[sigma][fitted], s=14, color="C0", label="fitted", zorder=3)
+    axes.scatter(table[mu][~fitted], table[sigma][~fitted], s=14, facecolor="none", edgecolor="C1",
+                 label="a priori", zorder=3)
+    top = max(float(table[mu].max()), float(table[sigma].max()), 1e-12) * 1.08 if len(table) else 1.0
+    for ratio in MORRIS_RATIOS:
+        axes.plot([0.0, top], [0.0, ratio * top], color="0.55", lw=0.6, ls="--" if ratio == 1.0 else ":")
+        end = min(top, top / ratio)
+        axes.text(0.98 * end, 0.98 * ratio * end, f"σ/μ* = {ratio:g}", fontsize=5.5, color="0.4", ha="right",
+                  va="bottom", rotation=0)
+    named = table.sort_values([mu, "address"], ascending=[False, True]).head(MORRIS_LABELS)
+    for row in named.itertuples(index=False):
+        axes.annotate(row.address, (getattr(row, mu), getattr(row, sigma)), xytext=(3, 2),
+                      textcoords="offset points", fontsize=5.0, color="0.2")
+    axes.set_xlim(0.0, top)
+    axes.set_ylim(0.0, top)
+    axes.set_xlabel(f"Morris μ*, {label} (%)")
+    axes.set_ylabel(f"Morris σ, {label} (%)")
+    return list(named["address"])
 
 
 def parameter_rows(parameters) -> list:
@@ -96,21 +128,40 @@ def add(doc, subject: SubjectData, run) -> list:
         tornado_axes(axes[1], fit.sensitivity, prefix="grf_80ms", label="Change in GRF near 80 ms (%)")
         for ax, title in zip(axes, ("Peak vertical GRF", "Vertical GRF near 80 ms")):
             ax.set_title(f"{title}: blue -20 %, orange +20 %")
+        if {"morris_sigma_peak", "morris_sigma_80ms"} <= set(fit.sensitivity.columns):
+            axes = doc.figure(3.6, ncols=2, wspace_in=0.8, caption=(
+                "Morris plane of the peak vertical GRF (left) and the GRF near 80 ms (right): each item's mean "
+                "absolute elementary effect mu* against the standard deviation sigma of its elementary effects, both "
+                f"in % of the unperturbed output, over the same ±20 % ranges; the {MORRIS_LABELS} largest mu* are "
+                "named. Items far right matter most; items high above the sigma/mu* = 1 line act through "
+                "interactions with other items or non-linearly, which one-at-a-time changes cannot show. Filled: "
+                "fitted; open: set a priori."))
+            morris_axes(axes[0], fit.sensitivity, output="peak", label="peak GRF")
+            morris_axes(axes[1], fit.sensitivity, output="80ms", label="GRF near 80 ms")
+            axes[0].legend(loc="upper left")
+        else:
+            absent.append("Morris sigma (fit/sensitivity.csv written before sigma was kept)")
+            doc.notice("fit/sensitivity.csv has no Morris sigma columns (written by an older fit stage): no "
+                       "mu*-sigma plane. Rerun the fit stage to get it.")
         lines = sensitivity_notes(fit.sensitivity_notes or {})
         if lines:
             doc.bullets(lines, size_pt=7.5)
         table = fit.sensitivity.sort_values(["rank_oat", "address"]).head(15)
+        sigma = {"morris_sigma_peak", "morris_sigma_80ms"} <= set(table.columns)
         doc.table(["parameter", "kind", "peak GRF -20 % (%)", "peak GRF +20 % (%)", "80 ms -20 % (%)",
-                   "80 ms +20 % (%)", "Morris mu* peak (%)", "Morris mu* 80 ms (%)", "rank one-at-a-time",
+                   "80 ms +20 % (%)", "Morris mu* peak (%)", "Morris mu* 80 ms (%)",
+                   *(["Morris sigma peak (%)", "Morris sigma 80 ms (%)"] if sigma else []), "rank one-at-a-time",
                    "rank Morris"],
                   [(r.address, r.kind, fmt.num(r.peak_grf_change_percent_minus20, 1),
                     fmt.num(r.peak_grf_change_percent_plus20, 1), fmt.num(r.grf_80ms_change_percent_minus20, 1),
                     fmt.num(r.grf_80ms_change_percent_plus20, 1), fmt.sig(r.morris_mu_star_peak, 3),
-                    fmt.sig(r.morris_mu_star_80ms, 3), str(r.rank_oat), str(r.rank_morris))
+                    fmt.sig(r.morris_mu_star_80ms, 3),
+                    *((fmt.sig(r.morris_sigma_peak, 3), fmt.sig(r.morris_sigma_80ms, 3)) if sigma else ()),
+                    str(r.rank_oat), str(r.rank_morris))
                    for r in table.itertuples(index=False)], size_pt=6.3,
                   title="Sensitivity ranking (15 highest one-at-a-time)",
-                  note="Changes in % of the unperturbed value. Morris mu*: mean absolute elementary effect, in the "
-                       "same unit as the changes.")
+                  note="Changes in % of the unperturbed value. Morris mu*: mean absolute elementary effect; sigma: "
+                       "the elementary effects' standard deviation; both in the same unit as the changes.")
     else:
         absent.append("sensitivity (fit/sensitivity.csv)")
         doc.notice("the fit stage wrote no sensitivity table (fit/sensitivity.csv absent).")

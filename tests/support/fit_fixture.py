@@ -115,6 +115,7 @@ def write_fit_outputs(subject_dir, *, trials, body_mass_kg, with_table4=True) ->
                             "peak_grf_change_percent_minus20": -2.0 * (k + 1), "peak_grf_change_percent_plus20": 1.5 * (k + 1),
                             "grf_80ms_change_percent_minus20": -1.0 * k, "grf_80ms_change_percent_plus20": 0.5 * k,
                             "morris_mu_star_peak": 1.25 * k, "morris_mu_star_80ms": 0.5 * k,
+                            "morris_sigma_peak": 0.75 * k, "morris_sigma_80ms": 0.25 * k,
                             "rank_oat": 6 - k, "rank_morris": 6 - k})
     pd.DataFrame(sensitivity).to_csv(fit / "sensitivity.csv", index=False)
     (fit / "sensitivity.json").write_text(json.dumps({

@@ -8,10 +8,12 @@ CORNERS_MM = np.array([[1200.0, 800.0, 0.0], [1200.0, 200.0, 0.0], [800.0, 200.0
 
 
 def write_c3d(path, *, analogs, analog_units, plate_types=(), channels=None, point_units=("mm",),
-              origin_mm=None, corners_mm=None, point_rate_hz=100.0, analog_rate_hz=1000.0, markers=None):
+              origin_mm=None, corners_mm=None, point_rate_hz=100.0, analog_rate_hz=1000.0, markers=None,
+              plate_parameters=None):
     """A C3D with 2 markers (or ``markers`` (4, m, n)) and analog channels
     ``analogs`` (channels, samples) in final units (SCALE 1), and plates of the
-    given TYPEs with ``channels`` (per plate, 1-based) and geometry."""
+    given TYPEs with ``channels`` (per plate, 1-based) and geometry;
+    ``plate_parameters``: further FORCE_PLATFORM parameters by name (FPCOPPOLY)."""
     import ezc3d
 
     analogs = np.asarray(analogs, dtype=float)
@@ -37,5 +39,7 @@ def write_c3d(path, *, analogs, analog_units, plate_types=(), channels=None, poi
         c3d.add_parameter("FORCE_PLATFORM", "CHANNEL", np.asarray(channels, float).T)
         c3d.add_parameter("FORCE_PLATFORM", "CORNERS", corners)
         c3d.add_parameter("FORCE_PLATFORM", "ORIGIN", origin)
+        for name, value in (plate_parameters or {}).items():
+            c3d.add_parameter("FORCE_PLATFORM", name, value)
     c3d.write(str(path))
     return path
