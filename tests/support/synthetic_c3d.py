@@ -34,9 +34,10 @@ def write_c3d(path, *, analogs, analog_units, plate_types=(), channels=None, poi
         n = len(plate_types)
         corners = np.repeat(np.asarray(CORNERS_MM if corners_mm is None else corners_mm, float).T[:, :, None], n, axis=2)
         origin = np.zeros((3, n)) if origin_mm is None else np.asarray(origin_mm, float).reshape(3, n)
-        c3d.add_parameter("FORCE_PLATFORM", "USED", [n])
-        c3d.add_parameter("FORCE_PLATFORM", "TYPE", [float(t) for t in plate_types])
-        c3d.add_parameter("FORCE_PLATFORM", "CHANNEL", np.asarray(channels, float).T)
+        plates = c3d["parameters"]["FORCE_PLATFORM"]
+        plates["USED"]["value"] = np.array([n])                        # ezc3d's own plate maths wants INTs
+        plates["TYPE"]["value"] = np.array([int(t) for t in plate_types])
+        plates["CHANNEL"] = {"type": 2, "value": np.asarray(channels, int).T, "description": "", "is_locked": False}
         c3d.add_parameter("FORCE_PLATFORM", "CORNERS", corners)
         c3d.add_parameter("FORCE_PLATFORM", "ORIGIN", origin)
         for name, value in (plate_parameters or {}).items():
