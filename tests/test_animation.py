@@ -165,6 +165,22 @@ def test_mp4_reads_back_with_the_right_frame_count_and_size(tmp_path):
     capture.release()
     assert len(read) == 7 and read[0].shape == frames[0].shape
     assert [p.name for p in tmp_path.iterdir()] == ["landing.mp4"]
+    # lossy, but visually lossless (CRF 18): mean error of a few grey levels of 255, the
+    # figure's sharp one-pixel edges carrying most of it (4:2:0 halves the colour resolution)
+    assert np.mean([np.abs(a.astype(int) - b).mean() for a, b in zip(read, frames)]) < 4.0
+
+
+def test_mp4_is_h264_that_browsers_play_and_the_same_frames_give_the_same_bytes(tmp_path):
+    import imageio_ffmpeg
+
+    frames = [np.full((31, 41, 3), 30 * k, np.uint8) for k in range(5)]       # odd sides: padded to even
+    for name in ("a.mp4", "b.mp4"):
+        write_mp4(frames, tmp_path / name, fps=25.0)
+    assert (tmp_path / "a.mp4").read_bytes() == (tmp_path / "b.mp4").read_bytes()
+    reader = imageio_ffmpeg.read_frames(str(tmp_path / "a.mp4"))
+    meta = next(reader)
+    assert meta["codec"] == "h264" and meta["pix_fmt"].startswith("yuv420p") and meta["size"] == (42, 32)
+    assert meta["fps"] == 25.0 and len(list(reader)) == 5
 
 
 def test_bad_inputs_name_the_field():

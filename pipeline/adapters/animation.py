@@ -18,8 +18,8 @@ from pipeline.errors import InputError
 
 
 def _temporary_sibling(path: Path, suffix: str) -> Path:
-    """A unique name next to ``path``, left for OpenCV to create (so the file gets
-    the usual umask permissions, unlike mkstemp's 0600). The suffix tells OpenCV
+    """A unique name next to ``path``, left for the writer (OpenCV, ffmpeg) to create (so the file gets
+    the usual umask permissions, unlike mkstemp's 0600). The suffix tells the writer
     the format."""
     return path.with_name(f".{path.name}.{os.getpid()}.{uuid.uuid4().hex[:12]}.tmp{suffix}")
 
@@ -40,8 +40,18 @@ def write_png(image, path, /) -> None:
         temporary.unlink(missing_ok=True)
 
 
+# H.264 in yuv420p, the MP4 that browsers and slide software play; libx264 single-threaded
+# and the container without metadata or encoder stamps, so the same frames give the same bytes
+H264_OUTPUT = ["-threads", "1", "-fflags", "+bitexact", "-flags:v", "+bitexact", "-map_metadata", "-1",
+               "-movflags", "+faststart"]
+
+
 def write_mp4(frames, path, /, *, fps: float) -> None:
-    """Writes equally sized BGR uint8 frames as an MP4 (mp4v) at ``fps`` [1/s]."""
+    """Writes equally sized BGR uint8 frames as an H.264 MP4 (yuv420p, through the ffmpeg
+    that imageio-ffmpeg ships) at ``fps`` [1/s]. H.264 in 4:2:0 needs even sides: an odd
+    width or height is padded by one black pixel column or row."""
+    import imageio_ffmpeg
+
     frames = list(frames)
     if not frames:
         raise InputError(path, "frames", "at least one frame")
@@ -53,17 +63,23 @@ def write_mp4(frames, path, /, *, fps: float) -> None:
         raise InputError(path, "fps", "a positive frame rate [1/s]", got=fps)
     path = Path(path)
     temporary = _temporary_sibling(path, ".mp4")
-    writer = cv2.VideoWriter(str(temporary), cv2.VideoWriter.fourcc(*"mp4v"), float(fps),
-                             (shape[1], shape[0]))
+    height, width = shape[0] + shape[0] % 2, shape[1] + shape[1] % 2
+    writer = imageio_ffmpeg.write_frames(str(temporary), (width, height), fps=float(fps), codec="libx264",
+                                         pix_fmt_in="bgr24", pix_fmt_out="yuv420p", quality=None,
+                                         macro_block_size=1, ffmpeg_log_level="error",
+                                         output_params=["-crf", "18", *H264_OUTPUT])
     try:
-        if not writer.isOpened():
-            raise OSError(f"{path}: OpenCV could not open an mp4v video writer")
+        writer.send(None)                                     # starts ffmpeg
         for frame in frames:
-            writer.write(np.ascontiguousarray(frame))
-        writer.release()
+            padded = np.zeros((height, width, 3), np.uint8)
+            padded[:shape[0], :shape[1]] = frame
+            writer.send(padded.tobytes())
+        writer.close()                                        # waits for ffmpeg to finish the file
         os.replace(temporary, path)
+    except (OSError, RuntimeError) as error:
+        raise OSError(f"{path}: ffmpeg could not write the H.264 MP4: {error}") from error
     finally:
-        writer.release()
+        writer.close()
         temporary.unlink(missing_ok=True)
 
 
