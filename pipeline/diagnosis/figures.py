@@ -22,15 +22,16 @@ def draw_location(axes, location: dict, /, *, span_ms) -> None:
         if a >= span_ms[1]:
             continue
         axes.axvspan(a, b, color=WINDOW_SHADES[k % 2], zorder=0, lw=0)
-        axes.text(0.5 * (a + b), 0.98, f"{name} ms", transform=transform, ha="center", va="top", fontsize=7,
-                  color="0.35")
+        # names staggered in height: the first windows are narrow (15 and 25 ms)
+        axes.text(0.5 * (a + b), 0.98 - 0.07 * (k % 2), f"{name} ms", transform=transform, ha="center", va="top",
+                  fontsize=7, color="0.35")
     for k, point in enumerate(location.get("change_points_s") or []):
         axes.axvline(1000.0 * point, color="0.25", ls=":", lw=0.9, label="change point of the mean" if k == 0 else None)
     segments = location.get("segments") or []
     if segments:
         edges = [1000.0 * s["start_s"] for s in segments] + [1000.0 * segments[-1]["end_s"]]
         means = [s["mean"] for s in segments]
-        axes.stairs(means, edges, color="tab:green", lw=1.2, baseline=None, label="segment mean (base)")
+        axes.stairs(means, edges, color="tab:green", lw=1.6, baseline=None, zorder=4, label="segment mean (base)")
 
 
 def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, recorded: dict, /, *,
