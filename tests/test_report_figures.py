@@ -136,5 +136,8 @@ def test_morris_plane_places_each_item_at_its_mu_star_and_sigma():
     expected = table.dropna()[["morris_mu_star_peak", "morris_sigma_peak"]].to_numpy()
     assert sorted(map(tuple, points)) == sorted(map(tuple, expected))
     assert named == [f"item{k}" for k in range(8, 8 - MORRIS_LABELS, -1)]
-    assert {t.get_text() for t in axes.texts} >= set(named)
+    texts = {t.get_text() for t in axes.texts}
+    assert texts >= {f"{k}  {name}" for k, name in enumerate(named, start=1)}           # the column of names
+    marks = {t.get_text(): t.xy for t in axes.texts if t.get_text().isdigit()}            # the numbered points
+    assert marks == {str(k): (1.0 + j, 0.5 * (j % 4)) for k, j in enumerate(range(8, 8 - MORRIS_LABELS, -1), start=1)}
     assert axes.get_xlabel() == "Morris μ*, peak GRF (%)" and axes.get_ylabel() == "Morris σ, peak GRF (%)"

@@ -9,9 +9,10 @@ ride on whatever ripple is there). Changes in % of the unperturbed value.
 * Morris elementary effects (SALib; Morris 1991, Campolongo et al. 2007
   mu*): every item within the same +-20 %, 4 levels, ``trajectories``
   trajectories, seeded; mu* and sigma (the spread of the elementary
-  effects: interactions and nonlinearity) in % of the unperturbed output. It catches what
-  one-at-a-time misses (interactions, non-monotone effects); where its
-  ranking differs from the one-at-a-time ranking, both are reported.
+  effects: interactions and nonlinearity) in % of the unperturbed output.
+  It catches what one-at-a-time misses (interactions, non-monotone
+  effects); where its ranking differs from the one-at-a-time ranking, both
+  are reported.
 
 Items whose value is 0 are left out (+-20 % of zero is no change), and so
 are angles (a 20 % change of -175 deg is no perturbation anyone measures)

@@ -103,6 +103,7 @@ def horizontal_axes(axes, measured: dict, models: dict, forward: dict, /, *, bod
     axes[0].set_ylabel("Horizontal GRF, forward (BW)")
     axes[1].set_ylabel("COP travel forward (cm)")
     axes[1].set_xlabel("Time from touchdown (ms)")
+    axes[0].tick_params(labelbottom=False)          # one time axis, labelled below
     axes[0].legend(ncol=2)
     return said
 

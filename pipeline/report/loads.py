@@ -69,6 +69,8 @@ def time_series_axes(axes, simulations: dict, /) -> int:
             panel.set_ylabel(f"{joint} {unit}")
             if row == len(JOINTS) - 1:
                 panel.set_xlabel("Time from model contact (ms)")
+            else:
+                panel.tick_params(labelbottom=False)    # one time axis per column, labelled below
     axes[0].legend()
     return drawn
 

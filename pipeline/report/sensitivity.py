@@ -17,6 +17,7 @@ MORRIS_LABELS = 6          # items named on the mu*-sigma plane: the largest mu*
 # sigma / mu* guide lines (Garcia Sanchez et al. 2014, Energy and Buildings 68: below 0.1 almost
 # linear, 0.1-0.5 monotonic, 0.5-1 almost monotonic, above 1 non-linear or interacting)
 MORRIS_RATIOS = (0.1, 0.5, 1.0)
+NAME_HEADROOM = 1.9        # the sigma axis runs to this times the largest sigma, room for the names
 
 
 def tornado_axes(axes, sensitivity, *, prefix: str, label: str) -> None:
@@ -42,17 +43,20 @@ def morris_axes(axes, sensitivity, *, output: str, label: str) -> list:
     axes.scatter(table[mu][fitted], table[sigma][fitted], s=14, color="C0", label="fitted", zorder=3)
     axes.scatter(table[mu][~fitted], table[sigma][~fitted], s=14, facecolor="none", edgecolor="C1",
                  label="a priori", zorder=3)
-    top = max(float(table[mu].max()), float(table[sigma].max()), 1e-12) * 1.08 if len(table) else 1.0
-    for ratio in MORRIS_RATIOS:
-        axes.plot([0.0, top], [0.0, ratio * top], color="0.55", lw=0.6, ls="--" if ratio == 1.0 else ":")
-        end = min(top, top / ratio)
-        axes.text(0.98 * end, 0.98 * ratio * end, f"σ/μ* = {ratio:g}", fontsize=5.5, color="0.4", ha="right",
-                  va="bottom", rotation=0)
+    right = max(float(table[mu].max()), 1e-12) * 1.08 if len(table) else 1.0
+    # headroom above the highest sigma for the column of names
+    top = max(float(table[sigma].max()), 1e-12) * NAME_HEADROOM if len(table) else 1.0
+    for ratio, style in zip(MORRIS_RATIOS, (":", "-.", "--")):
+        axes.plot([0.0, right], [0.0, ratio * right], color="0.55", lw=0.6, ls=style, label=f"σ/μ* = {ratio:g}")
     named = table.sort_values([mu, "address"], ascending=[False, True]).head(MORRIS_LABELS)
-    for row in named.itertuples(index=False):
-        axes.annotate(row.address, (getattr(row, mu), getattr(row, sigma)), xytext=(3, 2),
-                      textcoords="offset points", fontsize=5.0, color="0.2")
-    axes.set_xlim(0.0, top)
+    # each named point carries its rank by mu*; the names stand in a column in the headroom, so
+    # that points close to one another keep legible names
+    for k, row in enumerate(named.itertuples(index=False), start=1):
+        axes.annotate(str(k), (getattr(row, mu), getattr(row, sigma)), xytext=(2, 2), textcoords="offset points",
+                      fontsize=6.0, fontweight="bold", color="0.15")
+        axes.text(0.97, 0.96 - 0.065 * (k - 1), f"{k}  {row.address}", transform=axes.transAxes, ha="right",
+                  va="top", fontsize=5.5, color="0.2")
+    axes.set_xlim(0.0, right)
     axes.set_ylim(0.0, top)
     axes.set_xlabel(f"Morris μ*, {label} (%)")
     axes.set_ylabel(f"Morris σ, {label} (%)")
@@ -133,12 +137,13 @@ def add(doc, subject: SubjectData, run) -> list:
                 "Morris plane of the peak vertical GRF (left) and the GRF near 80 ms (right): each item's mean "
                 "absolute elementary effect mu* against the standard deviation sigma of its elementary effects, both "
                 f"in % of the unperturbed output, over the same ±20 % ranges; the {MORRIS_LABELS} largest mu* are "
-                "named. Items far right matter most; items high above the sigma/mu* = 1 line act through "
+                "numbered by mu* and named top right. Items far right matter most; items high above the sigma/mu* = 1 line act through "
                 "interactions with other items or non-linearly, which one-at-a-time changes cannot show. Filled: "
-                "fitted; open: set a priori."))
+                "fitted; open: set a priori; grey lines: constant sigma/mu*."))
             morris_axes(axes[0], fit.sensitivity, output="peak", label="peak GRF")
             morris_axes(axes[1], fit.sensitivity, output="80ms", label="GRF near 80 ms")
-            axes[0].legend(loc="upper left")
+            for panel in axes:
+                panel.legend(loc="upper left", fontsize=5.5)
         else:
             absent.append("Morris sigma (fit/sensitivity.csv written before sigma was kept)")
             doc.notice("fit/sensitivity.csv has no Morris sigma columns (written by an older fit stage): no "
@@ -147,21 +152,18 @@ def add(doc, subject: SubjectData, run) -> list:
         if lines:
             doc.bullets(lines, size_pt=7.5)
         table = fit.sensitivity.sort_values(["rank_oat", "address"]).head(15)
-        sigma = {"morris_sigma_peak", "morris_sigma_80ms"} <= set(table.columns)
         doc.table(["parameter", "kind", "peak GRF -20 % (%)", "peak GRF +20 % (%)", "80 ms -20 % (%)",
-                   "80 ms +20 % (%)", "Morris mu* peak (%)", "Morris mu* 80 ms (%)",
-                   *(["Morris sigma peak (%)", "Morris sigma 80 ms (%)"] if sigma else []), "rank one-at-a-time",
+                   "80 ms +20 % (%)", "Morris mu* peak (%)", "Morris mu* 80 ms (%)", "rank one-at-a-time",
                    "rank Morris"],
                   [(r.address, r.kind, fmt.num(r.peak_grf_change_percent_minus20, 1),
                     fmt.num(r.peak_grf_change_percent_plus20, 1), fmt.num(r.grf_80ms_change_percent_minus20, 1),
                     fmt.num(r.grf_80ms_change_percent_plus20, 1), fmt.sig(r.morris_mu_star_peak, 3),
-                    fmt.sig(r.morris_mu_star_80ms, 3),
-                    *((fmt.sig(r.morris_sigma_peak, 3), fmt.sig(r.morris_sigma_80ms, 3)) if sigma else ()),
-                    str(r.rank_oat), str(r.rank_morris))
+                    fmt.sig(r.morris_mu_star_80ms, 3), str(r.rank_oat), str(r.rank_morris))
                    for r in table.itertuples(index=False)], size_pt=6.3,
                   title="Sensitivity ranking (15 highest one-at-a-time)",
-                  note="Changes in % of the unperturbed value. Morris mu*: mean absolute elementary effect; sigma: "
-                       "the elementary effects' standard deviation; both in the same unit as the changes.")
+                  note="Changes in % of the unperturbed value. Morris mu*: mean absolute elementary effect, in the "
+                       "same unit as the changes; sigma, the spread of the elementary effects, is in the Morris "
+                       "plane above and in fit/sensitivity.csv.")
     else:
         absent.append("sensitivity (fit/sensitivity.csv)")
         doc.notice("the fit stage wrote no sensitivity table (fit/sensitivity.csv absent).")
