@@ -3,13 +3,15 @@ held-out trial, the recorded vertical GRF against the base model and the
 base plus the finding (top), and both residuals (bottom), in body weights.
 The residual panel carries what the locate step found on the base residual:
 the analysis windows (shaded, named), the change points of its mean (dotted
-lines) and the segment means between them (a step line)."""
+lines, or ticks on the bottom edge when there are many) and the segment means
+between them (a step line)."""
 from __future__ import annotations
 
 import numpy as np
 
 from pipeline.diagnosis.locate import WINDOWS_S
 
+MANY_CHANGE_POINTS = 8              # more than this: drawn as ticks on the bottom edge, not lines across
 WINDOW_SHADES = ("0.93", "1.0")     # alternate windows shaded, so each one's extent reads at a glance
 
 
@@ -25,8 +27,13 @@ def draw_location(axes, location: dict, /, *, span_ms) -> None:
         # names staggered in height: the first windows are narrow (15 and 25 ms)
         axes.text(0.5 * (a + b), 0.98 - 0.07 * (k % 2), f"{name} ms", transform=transform, ha="center", va="top",
                   fontsize=7, color="0.35")
-    for k, point in enumerate(location.get("change_points_s") or []):
-        axes.axvline(1000.0 * point, color="0.25", ls=":", lw=0.9, label="change point of the mean" if k == 0 else None)
+    points = location.get("change_points_s") or []
+    # a few change points as lines across the panel; many (a smooth residual drifts through a staircase
+    # of them) as ticks along the bottom edge, which the segment means' steps already make readable
+    height = 1.0 if len(points) <= MANY_CHANGE_POINTS else 0.04
+    for k, point in enumerate(points):
+        axes.axvline(1000.0 * point, ymax=height, color="0.25", ls=":" if height == 1.0 else "-", lw=0.9,
+                     label="change point of the mean" if k == 0 else None)
     segments = location.get("segments") or []
     if segments:
         edges = [1000.0 * s["start_s"] for s in segments] + [1000.0 * segments[-1]["end_s"]]
