@@ -55,3 +55,17 @@ def test_without_locations_the_panel_has_no_change_points():
     figure = before_after_figure(before, None, recorded, body_weight_n=WEIGHT_N, label="", verdict="unexplained")
     axes = _residual_axes(figure)
     assert not [line for line in axes.lines if line.get_linestyle() == ":"] and not axes.texts
+
+
+def test_many_change_points_become_ticks_on_the_bottom_edge():
+    """A smooth residual gives a staircase of change points (30 on a real drop jump): drawn
+    across the panel they would hide the residual, so each is a short tick at the bottom."""
+    before, recorded, locations = _case()
+    points = [0.01 * k for k in range(1, 13)]
+    location = {**locations["drop02"], "change_points_s": points}
+    figure = before_after_figure(before, None, recorded, body_weight_n=WEIGHT_N, label="", verdict="unexplained",
+                                 locations={"drop02": location})
+    at = {1000.0 * p for p in points}
+    ticks = [line for line in _residual_axes(figure).lines if line.get_xdata()[0] in at]
+    assert sorted(line.get_xdata()[0] for line in ticks) == pytest.approx([1000 * p for p in points])
+    assert all(line.get_ydata()[0] == 0 and line.get_ydata()[1] < 0.1 for line in ticks)
