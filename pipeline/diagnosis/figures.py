@@ -78,7 +78,7 @@ def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, re
         bottom.set_xlabel("time after touchdown [ms]")
         bottom.set_xlim(float(t[0]), float(t[-1]))
         top.legend(fontsize=8)
-        bottom.legend(fontsize=7, loc="lower right")
+        bottom.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2)   # below: the panel is full
     figure.suptitle(f"Diagnosis: {verdict}" + (f" ({label})" if diagnosis_after is not None else ""))
     figure.tight_layout()
     return figure
