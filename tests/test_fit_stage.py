@@ -6,6 +6,7 @@ import subprocess
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 import pytest
 import yaml
@@ -84,8 +85,14 @@ def test_contract_keys(fitted):
     sensitivity = pd.read_csv(out / "sensitivity.csv")
     assert {"address", "kind", "peak_grf_change_percent_minus20", "peak_grf_change_percent_plus20",
             "grf_80ms_change_percent_minus20", "grf_80ms_change_percent_plus20", "morris_mu_star_peak",
-            "morris_mu_star_80ms", "rank_oat", "rank_morris"} <= set(sensitivity.columns)
+            "morris_mu_star_80ms", "morris_sigma_peak", "morris_sigma_80ms", "rank_oat",
+            "rank_morris"} <= set(sensitivity.columns)
     assert set(sensitivity["kind"]) == {"fitted", "a_priori"}
+    # sigma, a standard deviation of elementary effects: finite, never negative, and not zero for
+    # all items (the landing is not linear in its parameters over +-20 %)
+    for output in ("peak", "80ms"):
+        sigma = sensitivity[f"morris_sigma_{output}"]
+        assert np.isfinite(sigma).all() and (sigma >= 0).all() and (sigma > 0).any()
     finding = json.loads((out / "sensitivity.json").read_text())["late_peak"]["finding"]
     assert "trunk soft tissue" in finding and "%" in finding
 
