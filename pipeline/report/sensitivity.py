@@ -1,6 +1,8 @@
 """Section 8, sensitivity and uncertainty: a tornado chart of the one-at-a-time
-±20 % changes, each fitted parameter with its uncertainty, the correlations
-between fitted parameters and the pairs that trade off, what the data cannot pin down."""
+±20 % changes, the Morris mu*-sigma plane (how much each item matters, and how
+much of it through interactions or nonlinearity), each fitted parameter with its
+uncertainty, the correlations between fitted parameters and the pairs that trade
+off, what the data cannot pin down."""
 from __future__ import annotations
 
 import numpy as np
@@ -11,6 +13,11 @@ from pipeline.report.layout import TEXT_WIDTH_IN
 
 TITLE = "Sensitivity and uncertainty"
 TORNADO_ROWS = 12
+MORRIS_LABELS = 6          # items named on the mu*-sigma plane: the largest mu*
+# sigma / mu* guide lines (Garcia Sanchez et al. 2014, Energy and Buildings 68: below 0.1 almost
+# linear, 0.1-0.5 monotonic, 0.5-1 almost monotonic, above 1 non-linear or interacting)
+MORRIS_RATIOS = (0.1, 0.5, 1.0)
+NAME_HEADROOM = 1.9        # the sigma axis runs to this times the largest sigma, room for the names
 
 
 def tornado_axes(axes, sensitivity, *, prefix: str, label: str) -> None:
@@ -25,6 +32,35 @@ def tornado_axes(axes, sensitivity, *, prefix: str, label: str) -> None:
     axes.axvline(0.0, color="0.3", lw=0.6)
     axes.set_xlabel(label)
     axes.grid(axis="y", alpha=0)
+
+
+def morris_axes(axes, sensitivity, *, output: str, label: str) -> list:
+    """The Morris plane of one output: sigma against mu* per item [% of the unperturbed output],
+    the sigma / mu* guide lines, the MORRIS_LABELS largest mu* named. Returns the named items."""
+    mu, sigma = f"morris_mu_star_{output}", f"morris_sigma_{output}"
+    table = sensitivity[np.isfinite(sensitivity[mu]) & np.isfinite(sensitivity[sigma])]
+    fitted = table["kind"] != "a_priori"
+    axes.scatter(table[mu][fitted], table[sigma][fitted], s=14, color="C0", label="fitted", zorder=3)
+    axes.scatter(table[mu][~fitted], table[sigma][~fitted], s=14, facecolor="none", edgecolor="C1",
+                 label="a priori", zorder=3)
+    right = max(float(table[mu].max()), 1e-12) * 1.08 if len(table) else 1.0
+    # headroom above the highest sigma for the column of names
+    top = max(float(table[sigma].max()), 1e-12) * NAME_HEADROOM if len(table) else 1.0
+    for ratio, style in zip(MORRIS_RATIOS, (":", "-.", "--")):
+        axes.plot([0.0, right], [0.0, ratio * right], color="0.55", lw=0.6, ls=style, label=f"σ/μ* = {ratio:g}")
+    named = table.sort_values([mu, "address"], ascending=[False, True]).head(MORRIS_LABELS)
+    # each named point carries its rank by mu*; the names stand in a column in the headroom, so
+    # that points close to one another keep legible names
+    for k, row in enumerate(named.itertuples(index=False), start=1):
+        axes.annotate(str(k), (getattr(row, mu), getattr(row, sigma)), xytext=(2, 2), textcoords="offset points",
+                      fontsize=6.0, fontweight="bold", color="0.15")
+        axes.text(0.97, 0.96 - 0.065 * (k - 1), f"{k}  {row.address}", transform=axes.transAxes, ha="right",
+                  va="top", fontsize=5.5, color="0.2")
+    axes.set_xlim(0.0, right)
+    axes.set_ylim(0.0, top)
+    axes.set_xlabel(f"Morris μ*, {label} (%)")
+    axes.set_ylabel(f"Morris σ, {label} (%)")
+    return list(named["address"])
 
 
 def parameter_rows(parameters) -> list:
@@ -96,6 +132,22 @@ def add(doc, subject: SubjectData, run) -> list:
         tornado_axes(axes[1], fit.sensitivity, prefix="grf_80ms", label="Change in GRF near 80 ms (%)")
         for ax, title in zip(axes, ("Peak vertical GRF", "Vertical GRF near 80 ms")):
             ax.set_title(f"{title}: blue -20 %, orange +20 %")
+        if {"morris_sigma_peak", "morris_sigma_80ms"} <= set(fit.sensitivity.columns):
+            axes = doc.figure(3.6, ncols=2, wspace_in=0.8, caption=(
+                "Morris plane of the peak vertical GRF (left) and the GRF near 80 ms (right): each item's mean "
+                "absolute elementary effect mu* against the standard deviation sigma of its elementary effects, both "
+                f"in % of the unperturbed output, over the same ±20 % ranges; the {MORRIS_LABELS} largest mu* are "
+                "numbered by mu* and named top right. Items far right matter most; items high above the sigma/mu* = 1 line act through "
+                "interactions with other items or non-linearly, which one-at-a-time changes cannot show. Filled: "
+                "fitted; open: set a priori; grey lines: constant sigma/mu*."))
+            morris_axes(axes[0], fit.sensitivity, output="peak", label="peak GRF")
+            morris_axes(axes[1], fit.sensitivity, output="80ms", label="GRF near 80 ms")
+            for panel in axes:
+                panel.legend(loc="upper left", fontsize=5.5)
+        else:
+            absent.append("Morris sigma (fit/sensitivity.csv written before sigma was kept)")
+            doc.notice("fit/sensitivity.csv has no Morris sigma columns (written by an older fit stage): no "
+                       "mu*-sigma plane. Rerun the fit stage to get it.")
         lines = sensitivity_notes(fit.sensitivity_notes or {})
         if lines:
             doc.bullets(lines, size_pt=7.5)
@@ -110,7 +162,8 @@ def add(doc, subject: SubjectData, run) -> list:
                    for r in table.itertuples(index=False)], size_pt=6.3,
                   title="Sensitivity ranking (15 highest one-at-a-time)",
                   note="Changes in % of the unperturbed value. Morris mu*: mean absolute elementary effect, in the "
-                       "same unit as the changes.")
+                       "same unit as the changes; sigma, the spread of the elementary effects, is in the Morris "
+                       "plane above and in fit/sensitivity.csv.")
     else:
         absent.append("sensitivity (fit/sensitivity.csv)")
         doc.notice("the fit stage wrote no sensitivity table (fit/sensitivity.csv absent).")

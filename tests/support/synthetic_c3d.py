@@ -8,10 +8,12 @@ CORNERS_MM = np.array([[1200.0, 800.0, 0.0], [1200.0, 200.0, 0.0], [800.0, 200.0
 
 
 def write_c3d(path, *, analogs, analog_units, plate_types=(), channels=None, point_units=("mm",),
-              origin_mm=None, corners_mm=None, point_rate_hz=100.0, analog_rate_hz=1000.0, markers=None):
+              origin_mm=None, corners_mm=None, point_rate_hz=100.0, analog_rate_hz=1000.0, markers=None,
+              plate_parameters=None):
     """A C3D with 2 markers (or ``markers`` (4, m, n)) and analog channels
     ``analogs`` (channels, samples) in final units (SCALE 1), and plates of the
-    given TYPEs with ``channels`` (per plate, 1-based) and geometry."""
+    given TYPEs with ``channels`` (per plate, 1-based) and geometry;
+    ``plate_parameters``: further FORCE_PLATFORM parameters by name (FPCOPPOLY)."""
     import ezc3d
 
     analogs = np.asarray(analogs, dtype=float)
@@ -32,10 +34,13 @@ def write_c3d(path, *, analogs, analog_units, plate_types=(), channels=None, poi
         n = len(plate_types)
         corners = np.repeat(np.asarray(CORNERS_MM if corners_mm is None else corners_mm, float).T[:, :, None], n, axis=2)
         origin = np.zeros((3, n)) if origin_mm is None else np.asarray(origin_mm, float).reshape(3, n)
-        c3d.add_parameter("FORCE_PLATFORM", "USED", [n])
-        c3d.add_parameter("FORCE_PLATFORM", "TYPE", [float(t) for t in plate_types])
-        c3d.add_parameter("FORCE_PLATFORM", "CHANNEL", np.asarray(channels, float).T)
+        plates = c3d["parameters"]["FORCE_PLATFORM"]
+        plates["USED"]["value"] = np.array([n])                        # ezc3d's own plate maths wants INTs
+        plates["TYPE"]["value"] = np.array([int(t) for t in plate_types])
+        plates["CHANNEL"] = {"type": 2, "value": np.asarray(channels, int).T, "description": "", "is_locked": False}
         c3d.add_parameter("FORCE_PLATFORM", "CORNERS", corners)
         c3d.add_parameter("FORCE_PLATFORM", "ORIGIN", origin)
+        for name, value in (plate_parameters or {}).items():
+            c3d.add_parameter("FORCE_PLATFORM", name, value)
     c3d.write(str(path))
     return path
