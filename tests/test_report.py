@@ -114,14 +114,13 @@ def test_summary_compares_subjects(reports):
 
 
 def test_a_second_report_run_gives_identical_bytes(reports):
-    # two forced runs back to back (the report prints the code's commit and whether the
-    # checkout has uncommitted changes, so both runs must see the same checkout)
+    # the workflow's own report, then a forced rerun in the same session (the report prints the
+    # code's commit and whether the checkout has uncommitted changes, so both see the same checkout)
     target = reports / "reports" / "synthetic-01" / "validation.pdf"
-    runs = []
-    for _ in range(2):
-        again = snakemake(reports, "--forcerun", "report", str(target.relative_to(reports)))
-        assert again.returncode == 0, again.stderr[-2000:]
-        runs.append(target.read_bytes())
+    runs = [target.read_bytes()]
+    again = snakemake(reports, "--forcerun", "report", str(target.relative_to(reports)))
+    assert again.returncode == 0, again.stderr[-2000:]
+    runs.append(target.read_bytes())
     assert runs[0] == runs[1]
     assert PdfReader(io.BytesIO(runs[0])).metadata.get("/CreationDate") is None
 
