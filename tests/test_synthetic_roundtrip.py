@@ -84,8 +84,13 @@ def roundtrip(tmp_path_factory):
     env = {**os.environ, "PYTHONPATH": str(code)}
     where = subprocess.run([sys.executable, "-c", "import pipeline; print(pipeline.__file__)"], env=env,
                            cwd=run, capture_output=True, text=True).stdout.strip()
+    # the measured quantities below, and what they are made from: the fit, the diagnosis and the
+    # report add nothing to them (the whole chain runs end to end in the session workflow fixture)
+    targets = [f"processed/{name}/{path}" for name in SUBJECTS
+               for path in ("landings.csv", "inertia/table1.csv", "softtissue/shank.json", "softtissue/thigh.json")]
     result = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(code / "Snakefile"),
-                             "--cores", "2", "--directory", str(run)], env=env, capture_output=True, text=True)
+                             "--cores", "2", "--directory", str(run), *targets], env=env, capture_output=True,
+                            text=True)
     answers = {"S01": yaml.safe_load((SPECS / "S01.answer.yaml").read_text())}
     for name in SUBJECTS[1:]:
         answers[name] = yaml.safe_load((suite / "answers" / f"{name}.answer.yaml").read_text())
