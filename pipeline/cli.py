@@ -16,10 +16,34 @@ def _pair(parser, name, help_text):
     parser.add_argument(name, nargs=2, type=float, metavar=("START", "END"), help=help_text)
 
 
+def _fit_options(parser):
+    """The staged fit's options (config key fit.*): the fit stage takes them, and so does every stage
+    that rebuilds the fit's free parameters, bounds and objective (the diagnosis), so both see the
+    same ones."""
+    parser.add_argument("--grf-windows", nargs="+", type=float,
+                        default=[v for w in settings.FIT_GRF_WINDOWS for v in w],
+                        help="fit.grf_windows: start_s end_s weight, repeated")
+    parser.add_argument("--grf-unit-fraction", type=float, default=settings.FIT_GRF_UNIT_FRACTION,
+                        help="fit.grf_unit_fraction")
+    parser.add_argument("--angle-tolerance-deg", type=float, default=settings.FIT_ANGLE_TOLERANCE_DEG,
+                        help="fit.angle_tolerance_deg")
+    parser.add_argument("--torque-bound-factor", type=float, default=settings.FIT_TORQUE_BOUND_FACTOR,
+                        help="fit.torque_bound_factor")
+    parser.add_argument("--coupling-bound-factor", type=float, default=settings.FIT_COUPLING_BOUND_FACTOR,
+                        help="fit.coupling_bound_factor")
+    parser.add_argument("--pad-bound-factor", type=float, default=settings.FIT_PAD_BOUND_FACTOR,
+                        help="fit.pad_bound_factor")
+    parser.add_argument("--max-rounds", type=int, default=settings.FIT_MAX_ROUNDS, help="fit.max_rounds")
+    parser.add_argument("--max-evaluations", type=int, default=settings.FIT_MAX_EVALUATIONS,
+                        help="fit.max_evaluations (the diagnosis: its refit of the base over the span)")
+
+
 def _report_options(parser):
     parser.add_argument("--inputs", nargs="*", default=None,
                         help="the processed files to read (default: every file present in the folders)")
     parser.add_argument("--config-json", default="{}", help="stage options to print, as JSON")
+    parser.add_argument("--config-sources-json", default="{}",
+                        help="section.key -> where each option came from (config file, subject.yaml options:)")
     parser.add_argument("--git-commit", default="not a git checkout", help="the code's commit, to print")
     parser.add_argument("--out", required=True, help="the PDF to write")
 
@@ -172,6 +196,7 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--landing", nargs="+", required=True, help="trials/<trial>/landing_kinematics.json, one per trial")
         p.add_argument("--grf", required=True, help="landing_grf.csv")
         p.add_argument("--span-s", type=float, default=settings.DIAGNOSIS_SPAN_S, help="analysed span after touchdown [s]")
+        _fit_options(p)
 
     p = commands.add_parser("diagnose", help="diagnosis of missing physics, every job in one process")
     diagnosis_inputs(p)
@@ -217,15 +242,7 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--impact-events", nargs="*", default=[], metavar="SEGMENT=EVENTS_JSON",
                    help="events.json of each impact test, as shank=... or thigh=... (peak force)")
     p.add_argument("--fit-trial", help="the trial fitted (default: the first)")
-    p.add_argument("--grf-windows", nargs="+", type=float, default=[v for w in settings.FIT_GRF_WINDOWS for v in w],
-                   help="start_s end_s weight, repeated")
-    p.add_argument("--grf-unit-fraction", type=float, default=settings.FIT_GRF_UNIT_FRACTION)
-    p.add_argument("--angle-tolerance-deg", type=float, default=settings.FIT_ANGLE_TOLERANCE_DEG)
-    p.add_argument("--torque-bound-factor", type=float, default=settings.FIT_TORQUE_BOUND_FACTOR)
-    p.add_argument("--coupling-bound-factor", type=float, default=settings.FIT_COUPLING_BOUND_FACTOR)
-    p.add_argument("--pad-bound-factor", type=float, default=settings.FIT_PAD_BOUND_FACTOR)
-    p.add_argument("--max-rounds", type=int, default=settings.FIT_MAX_ROUNDS)
-    p.add_argument("--max-evaluations", type=int, default=settings.FIT_MAX_EVALUATIONS)
+    _fit_options(p)
     p.add_argument("--replicates", type=int, default=settings.FIT_BOOTSTRAP_REPLICATES)
     p.add_argument("--seed", type=int, default=settings.FIT_RANDOM_SEED)
     p.add_argument("--morris-trajectories", type=int, default=settings.FIT_MORRIS_TRAJECTORIES)
@@ -277,11 +294,27 @@ def _dispatch(args) -> None:
     handler(**{k.replace("-", "_"): v for k, v in vars(args).items() if k != "command"})
 
 
+def _inputs_named(args) -> str:
+    """Where an unattributed error's value came from, as near as the command line says: the command
+    and the files it was given (an adapter that knows the one file attributes the error itself)."""
+    from pathlib import Path
+
+    given = []
+    for key, value in vars(args).items():
+        for item in value if isinstance(value, list) else [value]:
+            if key != "command" and isinstance(item, str) and Path(item.partition("=")[2] or item).is_file():
+                given.append(item)
+    return f"python -m pipeline {args.command} (one of {', '.join(given)})" if given else \
+        f"python -m pipeline {args.command} command line"
+
+
 def main(argv=None) -> int:
     args = build_parser().parse_args(argv)
     try:
         _dispatch(args)
     except InputError as error:
+        if error.file == "<input>":         # a pure function's error no adapter attributed
+            error = error.with_file(_inputs_named(args))
         if error.detail:
             print(f"note: {error.detail}", file=sys.stderr)
         print(f"error: {error}", file=sys.stderr)

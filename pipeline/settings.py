@@ -23,6 +23,11 @@ def _schema() -> dict:
         return yaml.safe_load(handle)
 
 
+def config_schema() -> dict:
+    """The whole schema (sections, keys, defaults), read once; do not modify it."""
+    return _schema()
+
+
 def default(section: str, key: str):
     """The schema default of ``<section>.<key>`` (a tuple for list values)."""
     value = _schema()["properties"][section]["properties"][key]["default"]

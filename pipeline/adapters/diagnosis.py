@@ -14,6 +14,7 @@ from pathlib import Path
 
 from model.files import read_parameter_file
 from pipeline.adapters import files
+from pipeline.adapters.fit import staged_options
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
 from pipeline.errors import InputError
@@ -49,16 +50,40 @@ def _inputs(*, apriori, fitted, fit_json, trials, touchdown, landing, grf):
     return model, fitted_model, recorded, fit_trials, (quiet if quiet.size >= 10 else None)
 
 
-def _context(inputs, base_path=None, *, span_s):
-    model, fitted_model, recorded, fit_trials, quiet = inputs
-    if base_path is None:
-        return stage.prepare(model, fitted_model, recorded, fit_trials=fit_trials, quiet_n=quiet, span_s=span_s)
-    return stage.prepare(model, read_parameter_file(base_path), recorded, fit_trials=fit_trials, quiet_n=quiet,
-                         span_s=span_s, max_evaluations=1)
+def _attributed(error: InputError, *, paths: dict, options) -> InputError:
+    """An error of the pure stage, attributed to the file or option that carried the value."""
+    if error.file != "<input>":
+        return error
+    if error.field == "free":       # the fitted values against the bounds the fit options set
+        bounds = (f"fit.torque_bound_factor {options.torque_bound_factor:g}, fit.coupling_bound_factor "
+                  f"{options.coupling_bound_factor:g}, fit.pad_bound_factor {options.pad_bound_factor:g}")
+        return InputError(paths["fitted"], error.field, f"{error.expected} ({bounds}: the diagnosis needs the "
+                          "options the fit stage ran with)", error.got, detail=error.detail)
+    option = {"trials": "--trials", "fit.grf_windows": "--grf-windows (config fit.grf_windows)"}.get(error.field)
+    if option is not None:
+        return InputError("command line", option, error.expected, error.got, detail=error.detail)
+    if error.field == "fit_trials":
+        return error.with_file(paths["fit_json"])
+    return error.with_file(paths["grf"] if error.field.startswith("trial ") else paths["fitted"])
 
 
-def diagnose_rank(*, span_s, out, base, **inputs):
-    context = _context(_inputs(**inputs), span_s=span_s)
+def _context(base_path=None, *, span_s, apriori, fitted, fit_json, trials, touchdown, landing, grf, **fit_options):
+    paths = {"fitted": base_path or fitted, "fit_json": fit_json, "grf": grf}
+    options = staged_options(**fit_options)
+    model, fitted_model, recorded, fit_trials, quiet = _inputs(apriori=apriori, fitted=fitted, fit_json=fit_json,
+                                                               trials=trials, touchdown=touchdown, landing=landing,
+                                                               grf=grf)
+    start, evaluations = ((fitted_model, options.max_evaluations) if base_path is None
+                          else (read_parameter_file(base_path), 1))
+    try:
+        return stage.prepare(model, start, recorded, fit_trials=fit_trials, quiet_n=quiet, options=options,
+                             span_s=span_s, max_evaluations=evaluations)
+    except InputError as error:
+        raise _attributed(error, paths=paths, options=options) from None
+
+
+def diagnose_rank(*, out, base, **inputs):
+    context = _context(**inputs)
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
     files.write_json(out, stage.rank(context))
 
@@ -72,15 +97,15 @@ def _stored(candidate):
     return {k: v for k, v in candidate.items() if k not in ("params", "seconds")}
 
 
-def diagnose_refit(*, span_s, base, ranking, slot, out, params_out, **inputs):
-    context = _context(_inputs(**inputs), base, span_s=span_s)
+def diagnose_refit(*, base, ranking, slot, out, params_out, **inputs):
+    context = _context(base, **inputs)
     record = stage.refit_slot(context, files.read_json(ranking), slot=slot)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
 
-def diagnose_pair(*, span_s, base, ranking, singles, calibration, out, params_out, **inputs):
-    context = _context(_inputs(**inputs), base, span_s=span_s)
+def diagnose_pair(*, base, ranking, singles, calibration, out, params_out, **inputs):
+    context = _context(base, **inputs)
     record = stage.pair_slot(context, files.read_json(ranking), [files.read_json(p) for p in singles],
                              thresholds=thresholds(calibration))
     files.write_json(out, _stored(record))
@@ -107,16 +132,16 @@ def diagnose_conclude(*, ranking, singles, pair, calibration, grf, fitted, out, 
     print(diagnosis["finding"])
 
 
-def diagnose(*, span_s, calibration, out, figure, **inputs):
+def diagnose(*, calibration, out, figure, **inputs):
     """Every job in one process (for people; the workflow runs them as separate jobs)."""
     folder = Path(out).parent / "diagnosis"
-    diagnose_rank(span_s=span_s, out=folder / "ranking.json", base=folder / "base.yaml", **inputs)
+    diagnose_rank(out=folder / "ranking.json", base=folder / "base.yaml", **inputs)
     singles = []
     for slot in range(stage.TOP_K):
-        diagnose_refit(span_s=span_s, base=folder / "base.yaml", ranking=folder / "ranking.json", slot=slot,
+        diagnose_refit(base=folder / "base.yaml", ranking=folder / "ranking.json", slot=slot,
                        out=folder / f"refit_{slot + 1}.json", params_out=folder / f"refit_{slot + 1}.yaml", **inputs)
         singles.append(folder / f"refit_{slot + 1}.json")
-    diagnose_pair(span_s=span_s, base=folder / "base.yaml", ranking=folder / "ranking.json", singles=singles,
+    diagnose_pair(base=folder / "base.yaml", ranking=folder / "ranking.json", singles=singles,
                   calibration=calibration, out=folder / "pair.json", params_out=folder / "pair.yaml", **inputs)
     diagnose_conclude(ranking=folder / "ranking.json", singles=singles, pair=folder / "pair.json",
                       calibration=calibration, grf=inputs["grf"], fitted=inputs["fitted"], out=out, figure=figure)

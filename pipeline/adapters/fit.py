@@ -64,14 +64,28 @@ def _units(provenance) -> dict:
     return {address: entry.get("unit", "") for address, entry in (provenance or {}).get("parameters", {}).items()}
 
 
+STAGED_OPTION_NAMES = ("grf_windows", "grf_unit_fraction", "angle_tolerance_deg", "torque_bound_factor",
+                       "coupling_bound_factor", "pad_bound_factor", "max_rounds", "max_evaluations")
+
+
+def staged_options(*, grf_windows, grf_unit_fraction, angle_tolerance_deg, torque_bound_factor,
+                   coupling_bound_factor, pad_bound_factor, max_rounds, max_evaluations) -> StagedOptions:
+    """The staged fit's options from the command line's values (config keys fit.*; windows as a flat
+    start_s end_s weight list): the fit stage and the diagnosis build them here, so both stages fit
+    the same free parameters within the same bounds."""
+    if len(grf_windows) % 3 or not grf_windows:
+        raise InputError("command line", "--grf-windows (config fit.grf_windows)", "start_s end_s weight, repeated",
+                         " ".join(str(v) for v in grf_windows))
+    windows = tuple(tuple(grf_windows[i:i + 3]) for i in range(0, len(grf_windows), 3))
+    return StagedOptions(angle_tolerance_deg=angle_tolerance_deg, grf_windows=windows,
+                         grf_unit_fraction=grf_unit_fraction, coupling_bound_factor=coupling_bound_factor,
+                         pad_bound_factor=pad_bound_factor, torque_bound_factor=torque_bound_factor,
+                         max_rounds=max_rounds, max_evaluations=max_evaluations)
+
+
 def _options(args) -> FitOptions:
-    windows = tuple(tuple(args["grf_windows"][i:i + 3]) for i in range(0, len(args["grf_windows"]), 3))
-    staged = StagedOptions(angle_tolerance_deg=args["angle_tolerance_deg"], grf_windows=windows,
-                           grf_unit_fraction=args["grf_unit_fraction"],
-                           coupling_bound_factor=args["coupling_bound_factor"],
-                           pad_bound_factor=args["pad_bound_factor"], torque_bound_factor=args["torque_bound_factor"],
-                           max_rounds=args["max_rounds"], max_evaluations=args["max_evaluations"])
-    return FitOptions(staged=staged, replicates=args["replicates"], seed=args["seed"],
+    return FitOptions(staged=staged_options(**{name: args[name] for name in STAGED_OPTION_NAMES}),
+                      replicates=args["replicates"], seed=args["seed"],
                       morris_trajectories=args["morris_trajectories"])
 
 

@@ -138,25 +138,26 @@ def load_subject_data(subject_yaml, processed_dir, inputs=None) -> SubjectData:
         diagnosis=folder.json("diagnosis.json"), diagnosis_figure=_rgb(folder.path("diagnosis/before_after.png")))
 
 
-def _run_info(config_json, git_commit) -> RunInfo:
+def _run_info(config_json, git_commit, config_sources_json=None) -> RunInfo:
     return RunInfo(config=json.loads(config_json or "{}"), software=software_versions(),
-                   git_commit=git_commit or "not a git checkout")
+                   git_commit=git_commit or "not a git checkout",
+                   option_sources=json.loads(config_sources_json or "{}"))
 
 
-def subject_report(*, subject, processed_dir, inputs, config_json, git_commit, out):
+def subject_report(*, subject, processed_dir, inputs, config_json, git_commit, out, config_sources_json=None):
     from pipeline.report import subject_report as pages
 
     data = load_subject_data(subject, processed_dir, inputs)
-    files.write_pdf(out, pages(data, _run_info(config_json, git_commit)),
+    files.write_pdf(out, pages(data, _run_info(config_json, git_commit, config_sources_json)),
                     metadata={"Title": f"Validation report: {data.name}"})
 
 
-def summary_report(*, subjects, processed_dirs, inputs, config_json, git_commit, out):
+def summary_report(*, subjects, processed_dirs, inputs, config_json, git_commit, out, config_sources_json=None):
     from pipeline.errors import InputError
     from pipeline.report import summary_report as pages
 
     if len(subjects) != len(processed_dirs):
-        raise InputError(None, "--processed-dirs", f"one folder per subject ({len(subjects)})", len(processed_dirs))
+        raise InputError("python -m pipeline report-summary", "--processed-dirs", f"one folder per subject ({len(subjects)})", len(processed_dirs))
     data = [load_subject_data(s, d, inputs) for s, d in zip(subjects, processed_dirs)]
-    files.write_pdf(out, pages(data, _run_info(config_json, git_commit)),
+    files.write_pdf(out, pages(data, _run_info(config_json, git_commit, config_sources_json)),
                     metadata={"Title": "Validation summary across subjects"})

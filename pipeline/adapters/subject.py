@@ -12,6 +12,7 @@ import jsonschema
 
 from pipeline.adapters.files import read_yaml
 from pipeline.errors import InputError
+from pipeline.options import subject_options_schema
 
 SCHEMA_DIR = Path(__file__).resolve().parents[2] / "workflow" / "schemas"
 
@@ -55,13 +56,29 @@ def validate(document, *, schema_name: str, file) -> dict:
     _refuse_non_finite(document, file)
     validator_class = jsonschema.validators.validator_for(schema)
     errors = sorted(validator_class(schema).iter_errors(document), key=lambda e: list(e.absolute_path))
+    _raise_first(errors, file)
+    return _with_defaults(document, schema)
+
+
+def _raise_first(errors, file, prefix: str = "") -> None:
     if errors:
         # the deepest error of the first path is the most specific message
         error = errors[0]
         while error.context:
             error = min(error.context, key=lambda e: -len(e.absolute_path))
-        raise InputError(file, *_expected(error))
-    return _with_defaults(document, schema)
+        field, expected, got = _expected(error)
+        raise InputError(file, prefix + field if field != "<top level>" else prefix.rstrip("."), expected, got)
+
+
+def check_options(document, file) -> dict:
+    """subject.yaml's ``options:`` against the config's stage sections (pipeline.options): an unknown
+    or misspelt key is one line naming the file, the key and the known ones; the options as set."""
+    options = document.get("options") or {}
+    schema = subject_options_schema()
+    validator_class = jsonschema.validators.validator_for(schema)
+    _raise_first(sorted(validator_class(schema).iter_errors(options), key=lambda e: list(e.absolute_path)),
+                 file, prefix="options.")
+    return options
 
 
 def _refuse_non_finite(value, file, path=()):
@@ -127,6 +144,7 @@ def load_subject(path) -> dict:
     if document["subject"] != path.parent.name:
         raise InputError(path, "subject", f"the folder name '{path.parent.name}'", document["subject"])
     check_trial_files(path, document)
+    check_options(document, path)
     return document
 
 

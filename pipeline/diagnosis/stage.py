@@ -39,7 +39,6 @@ TOP_K = 3
 # at 5-6 Hz: a half period of 80-100 ms) shows mostly after 100 ms; the base is refitted over the
 # span first, so the base and every candidate are judged on the same window.
 SPAN_S = 0.200
-PASSIVE_S = 0.050           # the passive impact phase, weighted 2 as in the fit stage (Nigg 1986)
 
 
 @dataclass
@@ -55,6 +54,19 @@ class Context:
     shifts: dict
     rate_hz: float
     quiet_n: object = None
+
+
+def span_windows(grf_windows, span_s: float) -> tuple:
+    """The fit stage's GRF windows (start_s, end_s, weight) over the diagnosis span: the last one
+    stretched to end at ``span_s``, any past it cut there (the fit's defaults, 0-50 ms weighted 2 and
+    50-100 ms weighted 1, become 0-50 ms and 50-200 ms)."""
+    inside = [(start, min(end, span_s), weight) for start, end, weight in grf_windows if start < span_s]
+    if not inside:
+        raise InputError(None, "fit.grf_windows", f"a window starting before the diagnosis span ends ({span_s:g} s)",
+                         [list(w) for w in grf_windows])
+    last = max(range(len(inside)), key=lambda i: inside[i][1])
+    inside[last] = (inside[last][0], span_s, inside[last][2])
+    return tuple(tuple(float(v) for v in w) for w in inside)
 
 
 def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: StagedOptions = StagedOptions(),
@@ -79,7 +91,7 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
         if trial.time_s[-1] < span_s - 1e-6:
             raise InputError(None, f"trial {trial.name}", f"a recorded GRF covering 0-{span_s:g} s after touchdown",
                              f"0-{trial.time_s[-1]:.3f} s")
-    objective = Objective(grf_windows=((0.0, PASSIVE_S, 2.0), (PASSIVE_S, span_s, 1.0)),
+    objective = Objective(grf_windows=span_windows(options.grf_windows, span_s),
                           grf_unit_fraction=options.grf_unit_fraction,
                           angle_tolerance_deg=options.angle_tolerance_deg if has_angles else None,
                           priors=tuple(priors if has_angles else coupling_priors))

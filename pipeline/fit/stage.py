@@ -14,6 +14,7 @@ import numpy as np
 import pandas as pd
 
 from model import parameter_value, simulate
+from pipeline import settings
 from pipeline.errors import InputError
 from pipeline.fit import sensitivity as sens
 from pipeline.fit.engine import fit
@@ -22,7 +23,7 @@ from pipeline.fit.metrics import SEED_METRICS, grf_metrics
 from pipeline.fit.problem import TrialData
 from pipeline.fit.residuals import segment_angles_deg, wrap_deg
 from pipeline.fit.staged import StagedOptions, shift_only, staged_fit
-from pipeline.fit.uncertainty import DEFAULT_REPLICATES, DEFAULT_SEED, bootstrap
+from pipeline.fit.uncertainty import bootstrap
 
 GRF_SPAN_S = 0.100          # the seed's first 100 ms
 
@@ -30,9 +31,9 @@ GRF_SPAN_S = 0.100          # the seed's first 100 ms
 @dataclass(frozen=True)
 class FitOptions:
     staged: StagedOptions = field(default_factory=StagedOptions)
-    replicates: int = DEFAULT_REPLICATES
-    seed: int = DEFAULT_SEED
-    morris_trajectories: int = sens.DEFAULT_TRAJECTORIES
+    replicates: int = settings.FIT_BOOTSTRAP_REPLICATES
+    seed: int = settings.FIT_RANDOM_SEED
+    morris_trajectories: int = settings.FIT_MORRIS_TRAJECTORIES
 
 
 def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_time_s: float) -> TrialData:

@@ -43,6 +43,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from model import parameter_value
+from pipeline import settings
 from pipeline.fit.engine import fit
 from pipeline.fit.problem import LINEAR, LOG, TIME_SHIFT, FreeParameter, Objective, Prior, time_shift_parameters
 from pipeline.fit.residuals import angle_residuals
@@ -50,20 +51,21 @@ from pipeline.fit.residuals import angle_residuals
 
 @dataclass(frozen=True)
 class StagedOptions:
-    """Settings of the staged fit (units in the names; defaults argued in the module docstring)."""
+    """Settings of the staged fit (units in the names; defaults argued in the module docstring; those
+    a run can change come from workflow/schemas/config.schema.yaml, key fit.*)."""
 
-    angle_tolerance_deg: float = 1.0
+    angle_tolerance_deg: float = settings.FIT_ANGLE_TOLERANCE_DEG
     torque_prior_sd_ln: float = math.log(3.0)
     initial_torque_prior_sd_n_m: float = 200.0
     initial_torque_bound_n_m: float = 600.0
-    torque_bound_factor: float = 10.0
-    coupling_bound_factor: float = 10.0
+    torque_bound_factor: float = settings.FIT_TORQUE_BOUND_FACTOR
+    coupling_bound_factor: float = settings.FIT_COUPLING_BOUND_FACTOR
     coupling_prior_sd_ln: float = math.log(10.0) / 2.0
-    pad_bound_factor: float = 3.0
-    grf_windows: tuple = ((0.0, 0.05, 2.0), (0.05, 0.10, 1.0))
-    grf_unit_fraction: float = 0.01
-    max_rounds: int = 3
-    max_evaluations: int = 40
+    pad_bound_factor: float = settings.FIT_PAD_BOUND_FACTOR
+    grf_windows: tuple = settings.FIT_GRF_WINDOWS
+    grf_unit_fraction: float = settings.FIT_GRF_UNIT_FRACTION
+    max_rounds: int = settings.FIT_MAX_ROUNDS
+    max_evaluations: int = settings.FIT_MAX_EVALUATIONS
     joint_refinement: bool = True
 
 

@@ -72,6 +72,7 @@ class RunInfo:
     config: dict
     software: dict          # package -> version
     git_commit: str         # "<hash>", "<hash> with uncommitted changes" or "not a git checkout"
+    option_sources: dict = field(default_factory=dict)   # section.key -> where its value came from
 
 
 @dataclass(frozen=True)

@@ -95,8 +95,10 @@ def add(doc, subject: SubjectData, run: RunInfo) -> list:
     software = [(name, version) for name, version in run.software.items()]
     doc.table(["software", "version"], software + [("pipeline code (git commit)", run.git_commit)],
               title="Software", size_pt=7.0)
-    doc.table(["stage option (unit in its name)", "value"], flatten(run.config), size_pt=6.5,
-              title="Configuration (config/config.yaml with its defaults filled in)")
+    rows = [(name, value, run.option_sources.get(name, "")) for name, value in flatten(run.config)]
+    doc.table(["stage option (unit in its name)", "value", "from"], rows, size_pt=6.5,
+              title="Configuration (config/config.yaml with its defaults filled in, and this subject's "
+                    "subject.yaml options: over it)")
     doc.heading("Subject model: where each value comes from")
     if subject.model_provenance is None:
         absent.append("subject-model provenance (model/provenance.json): the subject-model stage has not run")

@@ -1,4 +1,5 @@
 # Config and subjects, validated when the workflow is parsed; trials and paths.
+import copy
 import sys
 from pathlib import Path
 
@@ -7,6 +8,7 @@ from snakemake.utils import validate
 from pipeline.adapters.subject import load_subject, validate as validate_document
 from pipeline.errors import InputError
 from pipeline.inertia.estimates import missing_inputs as missing_inertia_inputs
+from pipeline import options as stage_options
 
 
 def _stop(error):
@@ -15,8 +17,10 @@ def _stop(error):
     sys.exit(2)
 
 
+CONFIG_FILE = (workflow.configfiles or ["config"])[-1]
+USER_CONFIG = copy.deepcopy(dict(config))      # what the run set, before the defaults are filled in
 try:
-    validate_document(config, schema_name="config", file=(workflow.configfiles or ["config"])[-1])
+    validate_document(config, schema_name="config", file=CONFIG_FILE)
 except InputError as error:
     _stop(error)
 validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
@@ -41,6 +45,18 @@ def _load_subjects():
 
 
 SUBJECTS = _load_subjects()
+
+
+def options(subject):
+    """The subject's stage options: config/config.yaml (defaults filled in) with the subject.yaml's
+    ``options:`` over it (pipeline/options.py). Every rule reads its options here."""
+    return stage_options.effective(config, SUBJECTS[subject].get("options"))
+
+
+def option_sources(subject):
+    """section.key -> the file (or the schema default) each effective option came from."""
+    return stage_options.sources(USER_CONFIG, SUBJECTS[subject].get("options"), config_file=CONFIG_FILE,
+                                 subject_file=str(RAW / subject / "subject.yaml"))
 SOFT_TISSUE_ROLES = {"shank": "shank_test", "thigh": "thigh_test"}
 
 

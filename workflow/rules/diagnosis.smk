@@ -37,7 +37,7 @@ def diagnosis_inputs(w):
 
 DIAGNOSIS_ARGS = ("--apriori {input.apriori} --fitted {input.fitted} --fit-json {input.fit_json}"
                   " --trials {params.trials} --touchdown {input.touchdown} --landing {input.landing}"
-                  " --grf {input.grf} --span-s {params.span}")
+                  " --grf {input.grf} --span-s {params.span} {params.staged}")
 
 
 rule diagnosis_rank:
@@ -48,7 +48,8 @@ rule diagnosis_rank:
         base=OUT / "{subject}/diagnosis/base.yaml",
     params:
         trials=lambda w: fit_trials(w.subject),
-        span=config["diagnosis"]["span_s"],
+        span=lambda w: options(w.subject)["diagnosis"]["span_s"],
+        staged=lambda w: staged_fit_args(w.subject),
     log:
         OUT / "{subject}/logs/diagnosis_rank.log",
     shell:
@@ -67,7 +68,8 @@ rule diagnosis_refit:
         slot="[1-9]",
     params:
         trials=lambda w: fit_trials(w.subject),
-        span=config["diagnosis"]["span_s"],
+        span=lambda w: options(w.subject)["diagnosis"]["span_s"],
+        staged=lambda w: staged_fit_args(w.subject),
         index=lambda w: int(w.slot) - 1,
     log:
         OUT / "{subject}/logs/diagnosis_refit_{slot}.log",
@@ -88,7 +90,8 @@ rule diagnosis_pair:
         params=OUT / "{subject}/diagnosis/pair.yaml",
     params:
         trials=lambda w: fit_trials(w.subject),
-        span=config["diagnosis"]["span_s"],
+        span=lambda w: options(w.subject)["diagnosis"]["span_s"],
+        staged=lambda w: staged_fit_args(w.subject),
     log:
         OUT / "{subject}/logs/diagnosis_pair.log",
     shell:

@@ -16,6 +16,17 @@ def fit_outputs(subject):
     return [f"fit/{name}" for name in FIT_FILES] + ["fit/simulation"] if fit_trials(subject) else []
 
 
+def staged_fit_args(subject):
+    """The staged fit's options (fit.*) as command-line arguments: the fit and every diagnosis job
+    take the same ones, so the diagnosis rebuilds the fit's free parameters within the fit's bounds."""
+    fit = options(subject)["fit"]
+    windows = " ".join(str(v) for window in fit["grf_windows"] for v in window)
+    return (f"--grf-windows {windows} --grf-unit-fraction {fit['grf_unit_fraction']}"
+            f" --angle-tolerance-deg {fit['angle_tolerance_deg']} --torque-bound-factor {fit['torque_bound_factor']}"
+            f" --coupling-bound-factor {fit['coupling_bound_factor']} --pad-bound-factor {fit['pad_bound_factor']}"
+            f" --max-rounds {fit['max_rounds']} --max-evaluations {fit['max_evaluations']}")
+
+
 def impact_events(subject):
     return [f"{segment}={trial_out(subject, t, 'events.json')}" for segment in soft_tissue_segments(subject)
             for t in trials(subject, SOFT_TISSUE_ROLES[segment], needs="forces")]
@@ -34,12 +45,12 @@ rule fit:
         [OUT / "{subject}" / "fit" / name for name in FIT_FILES],
         simulations=directory(OUT / "{subject}/fit/simulation"),
     params:
-        options=config["fit"],
+        options=lambda w: options(w.subject)["fit"],
         trials=lambda w: fit_trials(w.subject),
         events=lambda w: impact_events(w.subject),
-        fit_trial=lambda w: (f"--fit-trial {config['fit']['fit_trial'][w.subject]}"
-                             if w.subject in config["fit"]["fit_trial"] else ""),
-        windows=lambda w: " ".join(str(v) for window in config["fit"]["grf_windows"] for v in window),
+        fit_trial=lambda w: (f"--fit-trial {options(w.subject)['fit']['fit_trial'][w.subject]}"
+                             if w.subject in options(w.subject)["fit"]["fit_trial"] else ""),
+        staged=lambda w: staged_fit_args(w.subject),
         out=lambda w: OUT / w.subject / "fit",
     log:
         OUT / "{subject}/logs/fit.log",
@@ -47,12 +58,6 @@ rule fit:
         "{PY} fit --params {input.params} --provenance {input.provenance} --trials {params.trials}"
         " --touchdown {input.touchdown} --landing {input.landing} --grf {input.grf}"
         " --softtissue {input.softtissue} --impact-events {params.events} {params.fit_trial}"
-        " --grf-windows {params.windows} --grf-unit-fraction {params.options[grf_unit_fraction]}"
-        " --angle-tolerance-deg {params.options[angle_tolerance_deg]}"
-        " --torque-bound-factor {params.options[torque_bound_factor]}"
-        " --coupling-bound-factor {params.options[coupling_bound_factor]}"
-        " --pad-bound-factor {params.options[pad_bound_factor]}"
-        " --max-rounds {params.options[max_rounds]} --max-evaluations {params.options[max_evaluations]}"
-        " --replicates {params.options[bootstrap_replicates]} --seed {params.options[random_seed]}"
+        " {params.staged} --replicates {params.options[bootstrap_replicates]} --seed {params.options[random_seed]}"
         " --morris-trajectories {params.options[morris_trajectories]}"
         " --out {params.out} 2>&1 | tee {log}"

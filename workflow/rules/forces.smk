@@ -9,7 +9,7 @@ rule forces:
         table=OUT / "{subject}/trials/{trial}/forces.csv",
         events=OUT / "{subject}/trials/{trial}/events.json",
     params:
-        options=lambda w: config["forces"],
+        options=lambda w: options(w.subject)["forces"],
         # quiet standing has no landing to find
         touchdown=lambda w: "--no-touchdown" if trial_entry(w)["role"] == "static" else "",
     log:
@@ -33,7 +33,7 @@ rule body_mass:
     output:
         OUT / "{subject}/body_mass.json",
     params:
-        options=lambda w: config["forces"],
+        options=lambda w: options(w.subject)["forces"],
     log:
         OUT / "{subject}/logs/body_mass.log",
     shell:

@@ -24,7 +24,7 @@ rule ingest_forces:
         table=OUT / "{subject}/trials/{trial}/forces_raw.csv",
         meta=OUT / "{subject}/trials/{trial}/forces_raw.json",
     params:
-        cop_threshold_n=config["forces"]["cop_threshold_n"],
+        cop_threshold_n=lambda w: options(w.subject)["forces"]["cop_threshold_n"],
     log:
         OUT / "{subject}/logs/ingest_forces/{trial}.log",
     shell:

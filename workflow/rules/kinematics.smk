@@ -13,7 +13,7 @@ rule markers:
         quality=OUT / "{subject}/trials/{trial}/markers_quality.json",
         residuals=OUT / "{subject}/trials/{trial}/markers_residuals.csv",   # the report plots them
     params:
-        options=lambda w: config["markers"],
+        options=lambda w: options(w.subject)["markers"],
     log:
         OUT / "{subject}/logs/markers/{trial}.log",
     shell:
@@ -41,8 +41,8 @@ rule kinematics:
         angles=OUT / "{subject}/trials/{trial}/angles.csv",
         landing=OUT / "{subject}/trials/{trial}/landing_kinematics.json",
     params:
-        options=lambda w: config["kinematics"],
-        gravity=config["forces"]["gravity_m_per_s2"],
+        options=lambda w: options(w.subject)["kinematics"],
+        gravity=lambda w: options(w.subject)["forces"]["gravity_m_per_s2"],
     log:
         OUT / "{subject}/logs/kinematics/{trial}.log",
     shell:

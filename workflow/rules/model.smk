@@ -6,7 +6,7 @@ SEED_PARAMS = Path(workflow.basedir) / "model" / "params" / "pain_challis_2006.y
 
 
 wildcard_constraints:
-    variant="|".join(config["simulate"]["variants"]),
+    variant="|".join(sorted({v for s in SUBJECTS for v in options(s)["simulate"]["variants"]})),
 
 
 def landing_trials(subject):
@@ -21,8 +21,9 @@ def model_outputs(subject):
     targets = [f"model/{name}" for name in ("parameters.yaml", "provenance.json", "provenance.csv")]
     for trial in landing_trials(subject):
         targets.append(f"model/touchdown/{trial}.yaml")
-        targets += [f"simulation/{trial}_{v}.{ext}" for v in config["simulate"]["variants"] for ext in ("csv", "json")]
-        if "wobbling" in config["simulate"]["variants"]:
+        variants = options(subject)["simulate"]["variants"]
+        targets += [f"simulation/{trial}_{v}.{ext}" for v in variants for ext in ("csv", "json")]
+        if "wobbling" in variants:
             targets += [f"simulation/{trial}_wobbling.{ext}" for ext in ("mp4", "png")]
     return targets
 
@@ -45,7 +46,7 @@ rule subject_model:
         provenance_csv=OUT / "{subject}/model/provenance.csv",
     params:
         trials=lambda w: landing_trials(w.subject),
-        gravity=config["forces"]["gravity_m_per_s2"],
+        gravity=lambda w: options(w.subject)["forces"]["gravity_m_per_s2"],
     log:
         OUT / "{subject}/logs/subject_model.log",
     shell:
@@ -81,7 +82,7 @@ rule simulate:
         table=OUT / "{subject}/simulation/{trial}_{variant}.csv",
         flags=OUT / "{subject}/simulation/{trial}_{variant}.json",
     params:
-        options=config["simulate"],
+        options=lambda w: options(w.subject)["simulate"],
     log:
         OUT / "{subject}/logs/simulate/{trial}_{variant}.log",
     shell:

@@ -13,7 +13,7 @@ rule softtissue:
         spectrum=OUT / "{subject}/softtissue/{segment}_spectrum.csv",
         figure=OUT / "{subject}/softtissue/{segment}_spectrum.png",
     params:
-        options=config["softtissue"],
+        options=lambda w: options(w.subject)["softtissue"],
         trials=lambda w: trials(w.subject, SOFT_TISSUE_ROLES[w.segment], needs="forces"),
     log:
         OUT / "{subject}/logs/softtissue/{segment}.log",

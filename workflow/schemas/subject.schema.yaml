@@ -122,6 +122,12 @@ properties:
       knee: {$ref: "#/definitions/label_or_labels"}
       hip: {$ref: "#/definitions/label_or_labels"}
       shoulder: {$ref: "#/definitions/label_or_labels"}
+  options:
+    description: >
+      Stage options for this subject only, overriding config/config.yaml: the same sections and keys
+      (workflow/schemas/config.schema.yaml documents each, with its unit and default), checked
+      against that schema when the workflow is parsed.
+    type: object
   trials:
     type: object
     propertyNames: {pattern: "^[A-Za-z0-9][A-Za-z0-9_-]*$"}
