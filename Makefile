@@ -5,6 +5,7 @@
 # the versions pinned in constraints.txt (the reference environment).
 #   make test-latest   the same suite in .venv-latest, on the newest versions the
 #                      bounds in pyproject.toml allow (catches an upstream change early)
+#   make check-results the committed benchmark results regenerate byte for byte
 
 PYTHON ?= python3
 VENV   := .venv
@@ -12,7 +13,7 @@ BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | cksum | cut -d' ' -f1)
 LATEST := .venv-latest
 
-.PHONY: demo test test-latest install clean-processed lint
+.PHONY: demo test test-latest install clean-processed lint check-results
 
 $(STAMP): pyproject.toml constraints.txt
 	@$(PYTHON) -c 'import sys; assert sys.version_info >= (3, 11), "Python 3.11 or newer is needed"'
@@ -40,6 +41,13 @@ test-latest:
 	$(LATEST)/bin/python -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[test]'
 	$(LATEST)/bin/python -m pip freeze --exclude-editable
 	$(LATEST)/bin/python -m pytest
+
+# The committed benchmark results regenerate identically (in the reference environment, constraints.txt):
+# a benchmark writes into benchmarks/out/ (ignored), the committed file only with --write.
+check-results: $(STAMP)
+	$(BIN)/python benchmarks/paper_reproduction.py --out benchmarks/out/paper_reproduction.md > /dev/null
+	@cmp benchmarks/out/paper_reproduction.md benchmarks/results/paper_reproduction.md || \
+	  { echo "benchmarks/results/paper_reproduction.md is stale: benchmarks/paper_reproduction.py --write regenerates it"; exit 1; }
 
 lint: $(STAMP)
 	$(BIN)/snakemake --lint

@@ -6,9 +6,12 @@ paper's: peak vertical GRF [BW], Table 5 peak joint torques and vertical joint
 forces, bone angles at 40 ms (Table 2 and the paper's model). Adds a
 one-at-a-time sensitivity of peak GRF (elasticity d ln peak / d ln parameter,
 +-10 %) and a list of places where the seed's own numbers look implausible.
-Writes benchmarks/results/paper_reproduction.md and ends with one JSON line.
+Writes benchmarks/out/paper_reproduction.md (an ignored folder) and ends with one JSON line;
+--write writes the committed benchmarks/results/paper_reproduction.md instead (in the reference
+environment, constraints.txt: ``make check-results`` checks that it regenerates identically).
 
     .venv/bin/python benchmarks/paper_reproduction.py          # report
+    .venv/bin/python benchmarks/paper_reproduction.py --write  # update the committed result
     .venv/bin/python benchmarks/paper_reproduction.py --fit    # redo the fit, print the values
 
 The fit (--fit) is how the FITTED values in the yaml were obtained: initial
@@ -35,7 +38,8 @@ from model.simulation import simulate  # noqa: E402
 from pipeline import softtissue  # noqa: E402
 
 SEED = ROOT / "model" / "params" / "pain_challis_2006.yaml"
-RESULTS = ROOT / "benchmarks" / "results" / "paper_reproduction.md"
+RESULTS = ROOT / "benchmarks" / "results" / "paper_reproduction.md"     # committed: written with --write only
+SCRATCH = ROOT / "benchmarks" / "out" / "paper_reproduction.md"         # ignored by git
 VARIANTS = ("wobbling", "rigid", "rigid_legs")
 JOINTS = ("ankle", "knee", "hip")
 BODIES = ("foot", "shank", "thigh", "trunk")
@@ -269,6 +273,8 @@ def main() -> None:
     parser.add_argument("--fit", action="store_true", help="redo the fit and print the fitted values")
     parser.add_argument("--unconstrained", action="store_true", help="with --fit: free torque signs")
     parser.add_argument("--no-sensitivity", action="store_true")
+    parser.add_argument("--write", action="store_true", help=f"write {RESULTS.relative_to(ROOT)} (committed)")
+    parser.add_argument("--out", type=Path, default=SCRATCH, help="where the report goes without --write")
     args = parser.parse_args()
     params = read_parameter_file(SEED)
     if args.fit:
@@ -278,8 +284,9 @@ def main() -> None:
     sens = {} if args.no_sensitivity else sensitivity(params)
     notes = implausibilities(params, results)
     text = markdown(params, results, sens, notes)
-    RESULTS.parent.mkdir(parents=True, exist_ok=True)
-    RESULTS.write_text(text)
+    target = RESULTS if args.write else args.out
+    target.parent.mkdir(parents=True, exist_ok=True)
+    target.write_text(text)
     print(text)
     flags = {v: list(results[v]["result"].flags) for v in VARIANTS}
     print(json.dumps({

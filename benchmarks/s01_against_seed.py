@@ -1,6 +1,6 @@
 """S01 as the pipeline measures it, beside the seed's reported numbers.
 
-    .venv/bin/python benchmarks/s01_against_seed.py [--processed processed/S01] [--figure docs/s01-against-seed.png]
+    .venv/bin/python benchmarks/s01_against_seed.py [--processed processed/S01] [--figure PATH] [--write]
 
 Reads what the workflow made of raw/S01 (``make demo`` first): the landing GRF
 in body weights (landing_grf.csv), the Table-2 angles (landings.csv), the
@@ -8,7 +8,8 @@ Table-4 soft-tissue rows (softtissue/*.json) and the impact-test peaks
 (trials/*/events.json); draws them against Pain & Challis (2006): Figure 2's
 peaks (subject 16.4 BW, model 16.2 BW) and its descending shoulder near 80 ms,
 Table 2, Table 4 and the Results' impact-test peaks. Prints a Markdown table
-and one JSON line.
+and one JSON line. The figure goes to benchmarks/out/s01-against-seed.png (ignored
+by git), or with --write to the committed docs/s01-against-seed.png.
 """
 from __future__ import annotations
 
@@ -98,10 +99,11 @@ def figure(data: dict, path: Path) -> None:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--processed", default=str(REPO / "processed" / "S01"))
-    parser.add_argument("--figure", default=str(REPO / "docs" / "s01-against-seed.png"))
+    parser.add_argument("--figure", default=str(REPO / "benchmarks" / "out" / "s01-against-seed.png"))
+    parser.add_argument("--write", action="store_true", help="draw the committed docs/s01-against-seed.png")
     args = parser.parse_args()
     data = measured(Path(args.processed))
-    figure(data, Path(args.figure))
+    figure(data, REPO / "docs" / "s01-against-seed.png" if args.write else Path(args.figure))
     landings, grf = data["landings"], data["grf"]
     shoulder = {}
     for trial, rows in grf.groupby("trial"):

@@ -9,6 +9,9 @@ from tests.support.synthetic_subject import write_subject
 from tests.support.workflow import REPO, snakemake, tree_digest
 
 
+WIDENED_FIT = {"pad_bound_factor": 30.0, "torque_bound_factor": 100.0}
+
+
 @pytest.fixture(scope="session")
 def workflow_run(tmp_path_factory):
     """(workdir, landing truth, digest of raw/ before, the first run's CompletedProcess)."""
@@ -16,6 +19,12 @@ def workflow_run(tmp_path_factory):
     truth = write_subject(work / "raw", name="synthetic-01")
     for name in ("opencap-s5", "pain-challis-2006"):
         shutil.copytree(REPO / "raw" / name, work / "raw" / name)
+    # one subject's own options: the fit's bounds widened for OpenCap alone (its fit, diagnosis and
+    # report take them; the others keep the run's), as a lab would for a subject with stiff heel pads
+    opencap = work / "raw" / "opencap-s5" / "subject.yaml"
+    document = yaml.safe_load(opencap.read_text())
+    document["options"] = {"fit": WIDENED_FIT}
+    opencap.write_text(yaml.safe_dump(document, sort_keys=False))
     (work / "config").mkdir()
     config = yaml.safe_load((REPO / "config" / "config.yaml").read_text())
     config["subjects"] = ["synthetic-01", "opencap-s5", "pain-challis-2006"]

@@ -74,6 +74,11 @@ CHANGED = {
             "bootstrap_replicates": 200, "random_seed": 7, "morris_trajectories": 4},
     "diagnosis": {"span_s": 0.18},
 }
+# a third value for every fit.* option, as config/config.yaml would set it for the whole run
+CONFIG_FIT = {"fit_trial": {"S02": "drop02"}, "grf_windows": [[0.0, 0.03, 4.0], [0.03, 0.12, 1.0]],
+              "grf_unit_fraction": 0.015, "angle_tolerance_deg": 2.0, "torque_bound_factor": 40.0,
+              "coupling_bound_factor": 12.0, "pad_bound_factor": 8.0, "max_rounds": 4, "max_evaluations": 25,
+              "bootstrap_replicates": 300, "random_seed": 11, "morris_trajectories": 6}
 
 
 def _schema_options():
@@ -82,12 +87,12 @@ def _schema_options():
             if sub.get("type") == "object" for key, entry in sub.get("properties", {}).items()}
 
 
-def _as_command_value(key, value):
+def _as_command_value(key, value, subject):
     """What the command's parsed argument holds for a config value."""
     if key == "fit.grf_windows":
         return [float(v) for window in value for v in window]
     if key == "fit.fit_trial":
-        return value.get("S01")
+        return value.get(subject)
     if key == "simulate.variants":
         return sorted(value)
     return [float(v) for v in value] if isinstance(value, list) else value
@@ -96,6 +101,10 @@ def _as_command_value(key, value):
 def test_every_schema_option_has_a_path():
     assert sorted(PATHS) == sorted(_schema_options())
     assert sorted(f"{s}.{k}" for s, keys in CHANGED.items() for k in keys) == sorted(PATHS)
+    assert sorted(f"fit.{k}" for k in CONFIG_FIT) == sorted(k for k in PATHS if k.startswith("fit."))
+    for key, value in CONFIG_FIT.items():       # a third value: neither the default nor the subject's
+        assert value not in (settings.config_schema()["properties"]["fit"]["properties"][key]["default"],
+                             CHANGED["fit"][key]), key
 
 
 def test_the_fit_functions_default_to_the_schema():
@@ -122,7 +131,8 @@ def _copy_subject(raw, name):
 
 @pytest.fixture(scope="module")
 def planned(tmp_path_factory):
-    """A dry run of two copies of S01: S01 sets every stage option in its subject.yaml, S02 none.
+    """A dry run of two copies of S01: the config file sets every fit.* option (CONFIG_FIT), S01 sets
+    every stage option in its subject.yaml (CHANGED), S02 none (the config's fit, defaults elsewhere).
     Returns {subject: {command: [parsed arguments, ...]}} and the printed commands."""
     work = tmp_path_factory.mktemp("options")
     for name, options in (("S01", CHANGED), ("S02", None)):
@@ -131,7 +141,7 @@ def planned(tmp_path_factory):
             document["options"] = options
         path.write_text(yaml.safe_dump(document, sort_keys=False))
     (work / "config").mkdir()
-    (work / "config" / "config.yaml").write_text(yaml.safe_dump({"subjects": ["S01", "S02"]}))
+    (work / "config" / "config.yaml").write_text(yaml.safe_dump({"subjects": ["S01", "S02"], "fit": CONFIG_FIT}))
     result = snakemake(work, "-n", "-p")
     assert result.returncode == 0, result.stderr[-3000:]
     parser, commands = build_parser(), {"S01": {}, "S02": {}}
@@ -147,48 +157,52 @@ def planned(tmp_path_factory):
 def test_each_option_reaches_every_command_that_uses_it_for_its_subject_alone(planned, key):
     commands, _ = planned
     section, name = key.split(".")
-    default = _schema_options()[key]
+    run_value = CONFIG_FIT[name] if section == "fit" else _schema_options()[key]
     for command, argument in PATHS[key]:
-        for subject, value in (("S01", CHANGED[section][name]), ("S02", default)):
+        for subject, value in (("S01", CHANGED[section][name]), ("S02", run_value)):
             runs = commands[subject].get(command)
             assert runs, f"{subject}: no {command} job planned"
             given = sorted({getattr(r, argument) for r in runs}) if key == "simulate.variants" else None
-            expected = _as_command_value(key, value)
+            expected = _as_command_value(key, value, subject)
             if given is not None:
                 assert given == expected, (subject, command)
             else:
                 assert all(getattr(r, argument) == expected for r in runs), (subject, command, argument)
 
 
-def test_the_fit_and_the_diagnosis_fit_the_same_parameters_within_the_same_bounds(planned):
-    """Widened bounds reach the diagnosis: its rebuilt free parameters are the fit's, and the pad's
-    bounds are the start x/÷ the subject's factor (30), not the default (3)."""
+@pytest.mark.parametrize("subject, pad_factor", [("S01", 30.0), ("S02", 8.0)])
+def test_the_fit_and_the_diagnosis_fit_the_same_parameters_within_the_same_bounds(planned, subject, pad_factor):
+    """Changed fit options reach the diagnosis, from subject.yaml (S01) or the config file (S02): its
+    rebuilt free parameters are the fit's, and the pad's bounds are the start x/÷ the factor that
+    subject runs with, not the default (3)."""
     from pipeline.adapters.fit import STAGED_OPTION_NAMES, staged_options
 
     commands, _ = planned
     seed = read_parameter_file(SEED_FILE)
     built = {}
     for command in STAGED:
-        options = staged_options(**{n: getattr(commands["S01"][command][0], n) for n in STAGED_OPTION_NAMES})
+        options = staged_options(**{n: getattr(commands[subject][command][0], n) for n in STAGED_OPTION_NAMES})
         free = torque_parameters(seed, options)[0] + coupling_parameters(seed, [], options)[0]
         built[command] = ({f.address: (f.lower, f.upper) for f in free}, dataclasses.asdict(options))
     for command in DIAGNOSIS_JOBS:
         assert built[command] == built["fit"], command
     start = float(parameter_value(seed, "heel.normal.a"))
     lower, upper = built["fit"][0]["heel.normal.a"]
-    assert (lower, upper) == pytest.approx((start / 30.0, start * 30.0))
+    assert (lower, upper) == pytest.approx((start / pad_factor, start * pad_factor))
 
 
 def test_the_report_prints_the_subjects_options_and_where_each_came_from(planned):
     _, lines = planned
     for subject, source, factor in (("S01", "raw/S01/subject.yaml options:", 30.0),
-                                    ("S02", "default (workflow/schemas/config.schema.yaml)", 3.0)):
+                                    ("S02", "config/config.yaml", 8.0)):
         words = shlex.split(next(line for line in lines if " -m pipeline report " in line
                                  and f"processed/{subject}/" in line).split(" 2>&1 ")[0])
         config = json.loads(words[words.index("--config-json") + 1])
         sources = json.loads(words[words.index("--config-sources-json") + 1])
         assert config["fit"]["pad_bound_factor"] == factor
         assert sources["fit.pad_bound_factor"] == source
+        assert sources["diagnosis.span_s"] == ("raw/S01/subject.yaml options:" if subject == "S01"
+                                               else "default (workflow/schemas/config.schema.yaml)")
 
 
 @pytest.mark.parametrize("where, expected", [

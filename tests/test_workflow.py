@@ -368,3 +368,36 @@ def test_fit_stage_runs_for_every_subject_with_landings(workflow_run):
     opencap = json.loads((work / "processed" / "opencap-s5" / "fit" / "fit.json").read_text())
     assert any("not heel-first" in w for w in opencap["warnings"])
     assert not (work / "processed" / "pain-challis-2006" / "fit").exists()    # no recordings, no fit
+
+
+def test_a_subjects_widened_fit_bounds_reach_its_fit_diagnosis_and_report_alone(workflow_run):
+    """OpenCap's subject.yaml widens the fit's bounds (tests/conftest.py, WIDENED_FIT): its fit and
+    its diagnosis fit within the same widened bounds, its report prints them with their source, and
+    the synthetic subject keeps the run's bounds."""
+    import json
+
+    from model import parameter_value
+    from model.files import read_parameter_file
+    from tests.conftest import WIDENED_FIT
+    from tests.test_report import joined, pdf_text
+
+    work, _, _, first = workflow_run
+    assert first.returncode == 0, first.stderr[-3000:]
+    processed = work / "processed"
+    for subject, factor in (("opencap-s5", WIDENED_FIT["pad_bound_factor"]), ("synthetic-01", 3.0)):
+        apriori = read_parameter_file(processed / subject / "model" / "parameters.yaml")
+        bounds = json.loads((processed / subject / "fit" / "fit.json").read_text())["objective"]["bounds"]
+        pads = [a for a in bounds if a.endswith(".normal.a")]
+        assert pads, sorted(bounds)
+        for address in pads:
+            start = float(parameter_value(apriori, address))
+            assert bounds[address] == pytest.approx([start / factor, start * factor]), (subject, address)
+    # the diagnosis (OpenCap has a held-out landing) refits within the fit's own bounds
+    fit_bounds = json.loads((processed / "opencap-s5" / "fit" / "fit.json").read_text())["objective"]["bounds"]
+    ranking = json.loads((processed / "opencap-s5" / "diagnosis" / "ranking.json").read_text())
+    assert ranking["bounds"] and all(fit_bounds[a] == pytest.approx(b) for a, b in ranking["bounds"].items())
+    assert (processed / "opencap-s5" / "diagnosis.json").is_file()
+    text = joined(pdf_text(work / "reports" / "opencap-s5" / "validation.pdf")[0])
+    assert "fit.pad_bound_factor 30.0 raw/opencap-s5/subject.yaml options:" in text
+    other = joined(pdf_text(work / "reports" / "synthetic-01" / "validation.pdf")[0])
+    assert "fit.pad_bound_factor 3.0 default (workflow/schemas/config.schema.yaml)" in other

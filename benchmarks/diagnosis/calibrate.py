@@ -132,6 +132,7 @@ def main(argv=None) -> int:
             "# written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, \"Thresholds\".\n"
             + yaml.safe_dump(result, sort_keys=False))
     print(text)
+    (Path(args.folder) / "thresholds.yaml").write_text(text)     # beside the records; HOME only with --write
     if args.write:
         HOME.write_text(text)
     return 0

@@ -1,6 +1,7 @@
 """Run the diagnosis on every case of a suite, through the functions the workflow
 uses (pipeline.fit.staged.staged_fit for the base fit, as the fit stage;
-pipeline.diagnosis.stage for the rest), and store per case what the decision
+pipeline.diagnosis.stage for the rest), with the fit.* and diagnosis.* options of
+config/config.yaml as the workflow passes them, and store per case what the decision
 needs (threshold-free: the verdict is applied afterwards by score.py with the
 calibrated thresholds). Answer keys are written beside, for the scorer only.
 
@@ -25,6 +26,7 @@ from pipeline.adapters import files
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parents[1]
+CONFIG = ROOT / "config" / "config.yaml"        # the run's options, as the workflow reads them
 
 
 def suite_cases(which: str, *, quick: bool = False) -> list[dict]:
@@ -60,7 +62,7 @@ def code_fingerprint() -> str:
     """A hash of the code a case's record depends on (the model, the pipeline, this benchmark and its
     suite): a stored record made by other code is run again, not resumed."""
     digest = hashlib.sha256()
-    for folder in ("model", "pipeline", "benchmarks/diagnosis"):
+    for folder in ("model", "pipeline", "benchmarks/diagnosis", "config", "workflow/schemas"):
         for path in sorted((ROOT / folder).rglob("*")):
             if path.suffix in (".py", ".yaml") and path.name != "calibration.yaml":
                 digest.update(str(path.relative_to(ROOT)).encode() + b"\0" + path.read_bytes())
@@ -82,12 +84,18 @@ def run_case(spec: dict) -> dict:
     from pipeline.diagnosis import stage
     from pipeline.fit.staged import staged_fit
 
+    from pipeline.adapters.fit import staged_options_from_config
+    from pipeline.adapters.subject import load_config
+
+    config = load_config(CONFIG)
+    options = staged_options_from_config(config["fit"])
     case = build_case(spec)
     started = time.perf_counter()
-    staged = staged_fit(case.model, fit_trial=case.trials[0])
+    staged = staged_fit(case.model, fit_trial=case.trials[0], options=options)
     fitted = time.perf_counter()
     context = stage.prepare(case.model, staged.params, case.trials, fit_trials=[case.trials[0].name],
-                            quiet_n=case.flight_noise_n)
+                            quiet_n=case.flight_noise_n, options=options, span_s=config["diagnosis"]["span_s"],
+                            max_evaluations=options.max_evaluations)
     ranking = stage.rank(context)
     singles = [stage.refit_slot(context, ranking, slot=k) for k in range(stage.TOP_K)]
     pair = stage.pair_slot(context, ranking, singles, thresholds=None)

@@ -1,9 +1,10 @@
 """Score the stored scored-suite runs (run.py) with the calibrated thresholds:
 the verdict of each case (pipeline.diagnosis.stage.conclude, the workflow's
 own function), against its answer key (read here only). Writes results.md
-and results.json beside this file.
+and results.json into DIR (or --results), and beside this file (the committed
+ones) only with --write.
 
-    python -m benchmarks.diagnosis.score DIR
+    python -m benchmarks.diagnosis.score DIR [--write]
 """
 from __future__ import annotations
 
@@ -143,10 +144,13 @@ def markdown(result: dict) -> str:
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("folder")
-    parser.add_argument("--results", default=str(HERE), help="where results.md and results.json go")
+    parser.add_argument("--results", default=None, help="where results.md and results.json go (default: DIR)")
+    parser.add_argument("--write", action="store_true", help=f"write them to {HERE.relative_to(ROOT)} (committed)")
+    parser.add_argument("--thresholds", default=str(ROOT / "pipeline" / "diagnosis" / "calibration.yaml"),
+                        help="the calibration to score with (default: the committed one)")
     args = parser.parse_args(argv)
     from pipeline.adapters.diagnosis import thresholds as read_thresholds
-    thresholds = read_thresholds(ROOT / "pipeline" / "diagnosis" / "calibration.yaml")
+    thresholds = read_thresholds(args.thresholds)
     result = score(args.folder, thresholds=thresholds)
     if thresholds.get("reduction_thresholds"):        # the pooled rule, for comparison (docs/diagnosis.md)
         pooled = score(args.folder, thresholds={k: v for k, v in thresholds.items() if k != "reduction_thresholds"})
@@ -154,7 +158,7 @@ def main(argv=None) -> int:
             "top1_accuracy", "null_false_positive_rate", "out_of_library_unexplained_rate",
             "held_out_error_reduced_on_every_correct_detection")}
         result["pooled_threshold_rule"]["verdicts"] = {c["name"]: c["predicted"] for c in pooled["cases"]}
-    out = Path(args.results)
+    out = HERE if args.write else Path(args.results or args.folder)
     (out / "results.json").write_text(json.dumps(result, indent=1, default=lambda v: None if (
         isinstance(v, float) and math.isnan(v)) else str(v)))
     (out / "results.md").write_text(markdown(result))

@@ -85,7 +85,8 @@ def _context(base_path=None, *, span_s, apriori, fitted, fit_json, trials, touch
 def diagnose_rank(*, out, base, **inputs):
     context = _context(**inputs)
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
-    files.write_json(out, stage.rank(context))
+    # the bounds the diagnosis refits within: the fit stage's (fit.json objective.bounds), same options
+    files.write_json(out, {**stage.rank(context), "bounds": {p.address: [p.lower, p.upper] for p in context.free}})
 
 
 def _stored(candidate):

@@ -83,6 +83,13 @@ def staged_options(*, grf_windows, grf_unit_fraction, angle_tolerance_deg, torqu
                          max_rounds=max_rounds, max_evaluations=max_evaluations)
 
 
+def staged_options_from_config(fit: dict) -> StagedOptions:
+    """The staged fit's options from a config's ``fit`` section (defaults filled in), for code that
+    runs the fit outside the workflow (the diagnosis benchmark) with the options the workflow would."""
+    return staged_options(**{name: fit[name] for name in STAGED_OPTION_NAMES if name != "grf_windows"},
+                          grf_windows=[v for window in fit["grf_windows"] for v in window])
+
+
 def _options(args) -> FitOptions:
     return FitOptions(staged=staged_options(**{name: args[name] for name in STAGED_OPTION_NAMES}),
                       replicates=args["replicates"], seed=args["seed"],
@@ -180,5 +187,6 @@ def _write(out: Path, result, table4, spectra, extra_warnings, coupling_start, c
 def _objective_text(staged) -> dict:
     final = staged.final
     return {"free": [p.address for p in final.free],
+            "bounds": {p.address: [p.lower, p.upper] for p in final.free},   # from the fit.* bound factors
             "priors": [{"address": p.address, "centre": p.centre, "sd": p.sd} for p in staged.priors],
             "notes": "docs/fit.md: GRF windows and weights, GRF unit, angle tolerance, priors and bounds"}

@@ -37,6 +37,9 @@ def _expected(error: jsonschema.ValidationError) -> tuple[str, str, object]:
         bound = error.validator_value
         sign = ">" if error.validator == "exclusiveMinimum" else ">="
         return field, f"a number {sign} {bound}", error.instance
+    if error.validator in ("minItems", "maxItems"):
+        return field, f"{'at least' if error.validator == 'minItems' else 'at most'} {error.validator_value} item(s)", \
+            error.instance
     if error.validator == "enum":
         return field, f"one of {error.validator_value}", error.instance
     if error.validator == "pattern":

@@ -95,7 +95,9 @@ def add(doc, subject: SubjectData, run: RunInfo) -> list:
     software = [(name, version) for name, version in run.software.items()]
     doc.table(["software", "version"], software + [("pipeline code (git commit)", run.git_commit)],
               title="Software", size_pt=7.0)
-    rows = [(name, value, run.option_sources.get(name, "")) for name, value in flatten(run.config)]
+    # a mapping option (fit.fit_trial) is flattened to one row a key, each with the option's source
+    rows = [(name, value, run.option_sources.get(name, run.option_sources.get(name.rsplit(".", 1)[0], "")))
+            for name, value in flatten(run.config)]
     doc.table(["stage option (unit in its name)", "value", "from"], rows, size_pt=6.5,
               title="Configuration (config/config.yaml with its defaults filled in, and this subject's "
                     "subject.yaml options: over it)")
