@@ -84,6 +84,8 @@ def main(argv=None) -> int:
         result = simulate(params, variant=args.variant, duration_s=args.duration_ms / 1000.0,
                           output_rate_hz=args.rate_hz)
     except InputError as error:
+        if error.file == "<input>":         # the simulation's error: a value of the parameter file
+            error = error.with_file(args.params)
         print(f"error: {error}", file=sys.stderr)
         return 2
     write_table_atomically(result.table, args.out)

@@ -3,6 +3,7 @@ its --out), the committed result only with --write; the committed paper reproduc
 byte for byte in the reference environment (word for word elsewhere); the diagnosis benchmark fits
 with the run's fit.* and diagnosis.* options."""
 import re
+import shlex
 import subprocess
 import sys
 
@@ -74,3 +75,57 @@ def test_the_diagnosis_benchmark_fits_with_the_runs_options(tmp_path, monkeypatc
         run.run_case(run.suite_cases("calibration", quick=True)[0])
     assert seen["fit"].pad_bound_factor == 30.0 and seen["fit"].max_evaluations == 7
     assert seen["diagnosis"] == (seen["fit"], 0.15, 7)
+
+
+# --- the commit a report prints: files no stage reads do not count -------------------------------
+
+def _report_commit(work) -> str:
+    """The --git-commit the workflow's dry run gives the seed subject's report job (a parameter of
+    the job: when it changes, Snakemake rebuilds the report, "params have changed")."""
+    from tests.support.workflow import snakemake
+
+    result = snakemake(work, "-n", "-p", "--snakefile", str(work / "Snakefile"),
+                       "reports/pain-challis-2006/validation.pdf")
+    assert result.returncode == 0, result.stderr[-2000:]
+    line = next(line for line in result.stdout.splitlines() if " -m pipeline report " in line)
+    words = shlex.split(line.split(" 2>&1 ")[0])
+    return words[words.index("--git-commit") + 1]
+
+
+def test_a_benchmark_run_or_an_edit_no_stage_reads_leaves_the_reports_commit_clean(tmp_path):
+    """In a committed copy of this checkout: running the paper reproduction, then editing a
+    committed benchmark result, a doc and a test, leave the commit the report prints (and so the
+    report job's parameters) as they were; an edit to the pipeline's code marks it."""
+    listed = _git("ls-files", "-z")
+    if listed.returncode != 0:
+        pytest.skip("not a git checkout")
+    work = tmp_path / "checkout"
+    for name in filter(None, listed.stdout.split("\0")):
+        source = REPO / name
+        if source.is_file():
+            (work / name).parent.mkdir(parents=True, exist_ok=True)
+            (work / name).write_bytes(source.read_bytes())
+    (work / "config" / "config.yaml").write_text(yaml.safe_dump({"subjects": ["pain-challis-2006"]}))
+
+    def git(*args):
+        done = subprocess.run(["git", "-C", str(work), "-c", "user.name=test", "-c", "user.email=test@example.org",
+                               *args], capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+        return done.stdout.strip()
+
+    git("init", "-q")
+    git("add", "-A")
+    git("commit", "-q", "-m", "copy")
+    head = git("rev-parse", "HEAD")
+    assert _report_commit(work) == head
+    run = subprocess.run([sys.executable, "benchmarks/paper_reproduction.py", "--no-sensitivity"],
+                         capture_output=True, text=True, cwd=work)
+    assert run.returncode == 0, run.stderr[-2000:]
+    assert git("status", "--porcelain") == ""                 # its output went to the ignored folder
+    for name in ("benchmarks/results/paper_reproduction.md", "docs/fit.md", "tests/test_options.py"):
+        with open(work / name, "a", encoding="utf-8") as handle:
+            handle.write("\nedited\n")
+    assert _report_commit(work) == head
+    with open(work / "pipeline" / "settings.py", "a", encoding="utf-8") as handle:
+        handle.write("\n# edited\n")
+    assert _report_commit(work) == f"{head} with uncommitted changes"

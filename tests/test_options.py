@@ -271,3 +271,36 @@ def test_the_diagnosis_with_the_fits_bounds_refits_beyond_the_default_ones(widen
     # the base is refitted from the fitted 5x, two evaluations: still beyond the default x3 bound
     assert base["components"]["heel"]["normal"]["a"] > 3.0 * start
     assert json.loads((folder / "ranking.json").read_text())["span_s"] == pytest.approx(0.1)
+
+
+def test_the_config_reference_lists_every_option_and_the_subjects_options():
+    text = (REPO / "docs" / "config.md").read_text()
+    missing = [key for key in PATHS if f"`{key}`" not in text]
+    assert not missing, missing
+    assert "options:" in text and "subject.yaml" in text
+
+
+def test_an_error_no_adapter_attributed_names_the_command_and_the_files_it_was_given(tmp_path, monkeypatch, capsys):
+    """A pure function's error reaching the command line unattributed still names where its value
+    came from: the command and the files given to it, never a placeholder."""
+    import types
+
+    from pipeline import cli
+    from pipeline.errors import InputError
+
+    def handler(**_):
+        raise InputError(None, "heel.normal.b", "a positive exponent", -1.0)
+
+    module = types.ModuleType("stand_in_adapter")
+    module.handler = handler
+    monkeypatch.setitem(sys.modules, "stand_in_adapter", module)
+    monkeypatch.setitem(cli.ADAPTERS, "simulate", "stand_in_adapter:handler")
+    params, initial = tmp_path / "parameters.yaml", tmp_path / "drop01.yaml"
+    params.write_text("{}\n")
+    initial.write_text("{}\n")
+    status = cli.main(["simulate", "--params", str(params), "--initial", str(initial), "--variant", "rigid",
+                       "--out", str(tmp_path / "out.csv"), "--flags", str(tmp_path / "out.json")])
+    line = capsys.readouterr().err.strip()
+    assert status == 2 and line.splitlines() == [line] and "<input>" not in line
+    assert line.startswith("error: python -m pipeline simulate (one of ") and str(params) in line
+    assert line.endswith("heel.normal.b: expected a positive exponent, got -1.0")
