@@ -24,8 +24,11 @@ def _git(*args):
 def test_the_benchmarks_default_output_folder_is_ignored_by_git():
     if _git("rev-parse", "HEAD").returncode != 0:
         pytest.skip("not a git checkout")
-    for name in ("paper_reproduction.md", "s01-against-seed.png"):
-        assert _git("check-ignore", "-q", f"benchmarks/out/{name}").returncode == 0, name
+    from benchmarks.paper_reproduction import RESULTS, SCRATCH
+    assert RESULTS == COMMITTED
+    for path in (SCRATCH, REPO / "benchmarks" / "out" / "s01-against-seed.png"):
+        assert _git("check-ignore", "-q", str(path.relative_to(REPO))).returncode == 0, path
+    assert _git("check-ignore", "-q", str(COMMITTED.relative_to(REPO))).returncode != 0
 
 
 def test_the_paper_reproduction_regenerates_the_committed_result_and_leaves_it_alone(tmp_path):
@@ -93,7 +96,7 @@ def _report_commit(work) -> str:
 
 
 def test_a_benchmark_run_or_an_edit_no_stage_reads_leaves_the_reports_commit_clean(tmp_path):
-    """In a committed copy of this checkout: running the paper reproduction, then editing a
+    """In a committed copy of this checkout: a benchmark's output, then editing a
     committed benchmark result, a doc and a test, leave the commit the report prints (and so the
     report job's parameters) as they were; an edit to the pipeline's code marks it."""
     listed = _git("ls-files", "-z")
@@ -118,10 +121,13 @@ def test_a_benchmark_run_or_an_edit_no_stage_reads_leaves_the_reports_commit_cle
     git("commit", "-q", "-m", "copy")
     head = git("rev-parse", "HEAD")
     assert _report_commit(work) == head
-    run = subprocess.run([sys.executable, "benchmarks/paper_reproduction.py", "--no-sensitivity"],
-                         capture_output=True, text=True, cwd=work)
-    assert run.returncode == 0, run.stderr[-2000:]
-    assert git("status", "--porcelain") == ""                 # its output went to the ignored folder
+    # what a benchmark run leaves: its report in its default place (running it here would recompile the
+    # model's kernels for the copy; that it writes there and only there is the test above)
+    from benchmarks.paper_reproduction import SCRATCH
+    scratch = work / SCRATCH.relative_to(REPO)
+    scratch.parent.mkdir(parents=True, exist_ok=True)
+    scratch.write_text(COMMITTED.read_text() + "\nregenerated\n")
+    assert git("status", "--porcelain") == ""                 # the ignored folder
     for name in ("benchmarks/results/paper_reproduction.md", "docs/fit.md", "tests/test_options.py"):
         with open(work / name, "a", encoding="utf-8") as handle:
             handle.write("\nedited\n")

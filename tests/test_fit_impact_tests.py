@@ -36,3 +36,21 @@ def test_no_impact_tests_no_model_rows():
     params = read_parameter_file(SEED)
     table, spectra, warnings = impact_tests.table4(params, {})
     assert table.empty and not spectra and any("no impact tests" in w for w in warnings)
+
+
+def test_the_model_row_finds_its_peaks_with_the_measured_sides_prominence(monkeypatch):
+    """softtissue.peak_prominence_fraction reaches the model's Table-4 row through the measured
+    summary (softtissue/<segment>.json), as its windows do: both rows pick peaks by the same rule."""
+    from pipeline import softtissue as st
+
+    used = []
+    real = st.spectrum_peaks
+
+    def recording(spectrum, /, **options):
+        used.append(options.get("prominence_fraction"))
+        return real(spectrum, **options)
+
+    monkeypatch.setattr(st, "spectrum_peaks", recording)
+    params = read_parameter_file(SEED)
+    impact_tests.table4(params, {"shank": {**SUMMARY, "peak_prominence_fraction": 0.2}}, peak_force_n={"shank": 4615.0})
+    assert used == [0.2]

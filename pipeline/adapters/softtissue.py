@@ -65,6 +65,7 @@ def softtissue(*, subject, segment, trials, markers, events, window_s, spectrum_
                                 "(chi-squared, docs/softtissue.md) and its prominence is at least "
                                 f"{prominence_fraction:g} of the largest amplitude"},
         "window_s": list(window_s), "spectrum_window_s": list(spectrum_window_s),
+        "peak_prominence_fraction": prominence_fraction,      # the fit's model spectrum uses the same
         "rate_hz": rate_hz, "nyquist_hz": spec.nyquist_hz, "resolution_hz": spec.resolution_hz,
         "spectrum_method": f"{spec.window} window, {spec.detrend} detrend, {spec.n_samples} samples "
                            f"zero-padded to {spec.n_fft}, averaged over {spec.n_series} marker series",

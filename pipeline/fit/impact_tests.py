@@ -17,6 +17,7 @@ import numpy as np
 import pandas as pd
 from scipy.optimize import brentq
 
+from pipeline import settings
 from pipeline import softtissue as st
 
 SPEED_RANGE_M_PER_S = (0.3, 8.0)
@@ -86,7 +87,9 @@ def model_row(params, segment, summary, *, peak_force_n):
         [st.model_wobble_displacement(table, rider=rider, window_s=passive).displacement_m])
     spectrum = st.displacement_spectrum(
         [st.model_wobble_displacement(table, rider=rider, window_s=window).displacement_m], rate_hz=rate)
-    peaks = st.spectrum_peaks(spectrum)
+    # the measured side's prominence (config softtissue.peak_prominence_fraction), as its windows above
+    prominence = float(summary.get("peak_prominence_fraction", settings.PEAK_PROMINENCE_FRACTION))
+    peaks = st.spectrum_peaks(spectrum, prominence_fraction=prominence)
     strongest = np.sort(peaks.sort_values("amplitude", ascending=False).head(3)["frequency_hz"].to_numpy())
     row = {"segment": segment, "source": "model", "magnitude_cm": 100.0 * magnitude.mean_m,
            "magnitude_sd_cm": math.nan, "peak_frequencies_hz": " ".join(f"{f:g}" for f in strongest),

@@ -8,7 +8,7 @@ REPORTS = Path(config["reports_dir"])
 # What the stages read from the checkout: an edit elsewhere (benchmarks/, docs/, tests/, a benchmark's
 # results) changes no output, so it neither marks the reports "with uncommitted changes" nor, through
 # that printed string, makes Snakemake rebuild them.
-STAGE_SOURCES = ("Snakefile", "workflow", "pipeline", "model", "config", "pyproject.toml", "constraints.txt")
+STAGE_SOURCES = ("Snakefile", "workflow", "pipeline", "model", "config", "raw", "pyproject.toml", "constraints.txt")
 
 
 def _code_commit():
