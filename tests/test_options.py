@@ -304,3 +304,21 @@ def test_an_error_no_adapter_attributed_names_the_command_and_the_files_it_was_g
     assert status == 2 and line.splitlines() == [line] and "<input>" not in line
     assert line.startswith("error: python -m pipeline simulate (one of ") and str(params) in line
     assert line.endswith("heel.normal.b: expected a positive exponent, got -1.0")
+
+
+def test_the_diagnosis_scores_the_fits_grf_windows_over_its_span():
+    """The fit's windows stretched to the diagnosis span (the defaults become 0-50 ms weighted 2 and
+    50-200 ms weighted 1); windows that all start after the span are one line naming the option."""
+    from pipeline.adapters.diagnosis import _attributed
+    from pipeline.diagnosis.stage import span_windows
+    from pipeline.errors import InputError
+
+    assert span_windows(settings.FIT_GRF_WINDOWS, 0.2) == ((0.0, 0.05, 2.0), (0.05, 0.2, 1.0))
+    assert span_windows(((0.0, 0.03, 4.0), (0.03, 0.12, 1.0), (0.12, 0.3, 0.5)), 0.1) == (
+        (0.0, 0.03, 4.0), (0.03, 0.1, 1.0))
+    with pytest.raises(InputError) as raised:
+        span_windows(((0.25, 0.3, 1.0),), 0.2)
+    error = _attributed(raised.value, paths={"fitted": "fit/parameters.yaml", "fit_json": "fit/fit.json",
+                                             "grf": "landing_grf.csv"}, options=StagedOptions())
+    assert str(error).startswith("command line: --grf-windows (config fit.grf_windows): expected a window "
+                                 "starting before the diagnosis span ends (0.2 s)")
