@@ -35,8 +35,9 @@ ROOT = HERE.parents[1]
 
 # what a record depends on: the model, the pipeline, and the benchmark's case building and jobs (not
 # its scoring, not suite.yaml's bookkeeping, not the calibrated thresholds, which score.py applies)
-FINGERPRINTED = ("model", "pipeline", "benchmarks/diagnosis/cases.py", "benchmarks/diagnosis/run.py",
-                 "benchmarks/diagnosis/suite.py")
+FINGERPRINTED = ("model", "pipeline", "config", "workflow/schemas", "benchmarks/diagnosis/cases.py",
+                 "benchmarks/diagnosis/run.py", "benchmarks/diagnosis/suite.py")
+CONFIG = ROOT / "config" / "config.yaml"        # the run's options, as the workflow reads them
 
 
 def code_fingerprint() -> str:
@@ -60,11 +61,23 @@ def _spec(name: str) -> dict:
     return cases[name]
 
 
-def _prepared(case, params, *, max_evaluations: int = 40):
+def _options():
+    """The fit.* options and the diagnosis span of config/config.yaml (defaults filled in), as the
+    workflow passes them to the fit and diagnosis stages."""
+    from pipeline.adapters.fit import staged_options_from_config
+    from pipeline.adapters.subject import load_config
+
+    config = load_config(CONFIG)
+    return staged_options_from_config(config["fit"]), config["diagnosis"]["span_s"]
+
+
+def _prepared(case, params, *, max_evaluations: int | None = None):
     from pipeline.diagnosis import stage
 
+    options, span_s = _options()
     return stage.prepare(case.model, params, case.trials, fit_trials=[case.trials[0].name],
-                         quiet_n=case.flight_noise_n, max_evaluations=max_evaluations)
+                         quiet_n=case.flight_noise_n, options=options, span_s=span_s,
+                         max_evaluations=options.max_evaluations if max_evaluations is None else max_evaluations)
 
 
 def base_job(spec: dict) -> dict:
@@ -74,7 +87,7 @@ def base_job(spec: dict) -> dict:
 
     started = time.perf_counter()
     case = build_case(spec)
-    staged = staged_fit(case.model, fit_trial=case.trials[0])
+    staged = staged_fit(case.model, fit_trial=case.trials[0], options=_options()[0])
     context = _prepared(case, staged.params)
     return {"spec": spec, "answer": case.answer, "base": context.base.to_mapping(),
             "seconds": time.perf_counter() - started}
@@ -124,7 +137,7 @@ def _oracle_gains(case, context, *, names: list, values: dict, out_of_library=No
         mapping = EXTENSIONS[name].apply(mapping, **values[name])
     t0 = time.perf_counter()
     structure = parse_parameters(mapping)
-    from_apriori = _prepared(case, staged_fit(structure, fit_trial=case.trials[0]).params)
+    from_apriori = _prepared(case, staged_fit(structure, fit_trial=case.trials[0], options=_options()[0]).params)
     a_rms = held(from_apriori.base, from_apriori)
     out = {"base_rms_percent": base_rms, "apriori": {"rms_percent": a_rms, "gain": 1.0 - a_rms / base_rms,
                                                      "seconds": time.perf_counter() - t0}}

@@ -15,6 +15,7 @@ from pathlib import Path
 from model.files import read_parameter_file
 from pipeline import bodymass
 from pipeline.adapters import files
+from pipeline.adapters.fit import staged_options
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
 from pipeline.errors import InputError, warn
@@ -55,13 +56,48 @@ def _say(line: str) -> None:
     print(line, file=sys.stderr, flush=True)
 
 
-def _context(inputs, base_path=None, *, span_s):
-    model, fitted_model, recorded, fit_trials, quiet = inputs
-    if base_path is None:
-        return stage.prepare(model, fitted_model, recorded, fit_trials=fit_trials, quiet_n=quiet, span_s=span_s,
-                             progress=_say)
-    return stage.prepare(model, read_parameter_file(base_path), recorded, fit_trials=fit_trials, quiet_n=quiet,
-                         span_s=span_s, max_evaluations=1)
+def _attributed(error: InputError, *, paths: dict, options) -> InputError:
+    """An error of the pure stage, attributed to the file or option that carried the value."""
+    if error.file != "<input>":
+        return error
+    if error.field == "free":       # the fitted values against the bounds the fit options set
+        bounds = (f"fit.torque_bound_factor {options.torque_bound_factor:g}, fit.coupling_bound_factor "
+                  f"{options.coupling_bound_factor:g}, fit.pad_bound_factor {options.pad_bound_factor:g}")
+        return InputError(paths["fitted"], error.field, f"{error.expected} ({bounds}: the diagnosis needs the "
+                          "options the fit stage ran with)", error.got, detail=error.detail)
+    option = {"trials": "--trials", "fit.grf_windows": "--grf-windows (config fit.grf_windows)"}.get(error.field)
+    if option is not None:
+        return InputError("command line", option, error.expected, error.got, detail=error.detail)
+    if error.field == "fit_trials":
+        return error.with_file(paths["fit_json"])
+    return error.with_file(paths["grf"] if error.field.startswith("trial ") else paths["fitted"])
+
+
+def _check_span(recorded, *, span_s, grf) -> None:
+    """Every landing's record covers the diagnosis span, else one line naming the file and the
+    setting (a GRF export trimmed to the trial's time range can hold 100 ms after touchdown)."""
+    for trial in recorded:
+        if trial.time_s[-1] < span_s - 1e-6:
+            raise InputError(grf, f"trial {trial.name}", f"a recorded GRF covering the diagnosis span 0-{span_s:g} s "
+                             "after touchdown (diagnosis.span_s in config.yaml sets the span)",
+                             f"0-{trial.time_s[-1]:.3f} s")
+
+
+def _context(base_path=None, *, span_s, apriori, fitted, fit_json, trials, touchdown, landing, grf, **fit_options):
+    paths = {"fitted": base_path or fitted, "fit_json": fit_json, "grf": grf}
+    options = staged_options(**fit_options)
+    model, fitted_model, recorded, fit_trials, quiet = _inputs(apriori=apriori, fitted=fitted, fit_json=fit_json,
+                                                               trials=trials, touchdown=touchdown, landing=landing,
+                                                               grf=grf)
+    _check_span(recorded, span_s=span_s, grf=grf)
+    # the base is refitted once (the rank job, which says how it goes); later jobs start from it
+    start, evaluations, progress = ((fitted_model, options.max_evaluations, _say) if base_path is None
+                                    else (read_parameter_file(base_path), 1, None))
+    try:
+        return stage.prepare(model, start, recorded, fit_trials=fit_trials, quiet_n=quiet, options=options,
+                             span_s=span_s, max_evaluations=evaluations, progress=progress)
+    except InputError as error:
+        raise _attributed(error, paths=paths, options=options) from None
 
 
 def _rate_warning(context, *, source) -> None:
@@ -81,29 +117,18 @@ def _rate_warning(context, *, source) -> None:
              "calibrated on null subjects sampled at 1200 Hz, so its verdict rests on the later part of the landing")
 
 
-def _check_span(recorded, *, span_s, grf) -> None:
-    """Every landing's record covers the diagnosis span, else one line naming the file and the
-    setting (a GRF export trimmed to the trial's time range can hold 100 ms after touchdown)."""
-    for trial in recorded:
-        if trial.time_s[-1] < span_s - 1e-6:
-            raise InputError(grf, f"trial {trial.name}", f"a recorded GRF covering the diagnosis span 0-{span_s:g} s "
-                             "after touchdown (diagnosis.span_s in config.yaml sets the span)",
-                             f"0-{trial.time_s[-1]:.3f} s")
-
-
 def _caution(fit_json):
     """The fit's suspected calibration error, if it warned of one (pipeline.bodymass)."""
     warnings = files.read_json(fit_json).get("warnings") or []
     return next((w for w in warnings if w.startswith(bodymass.CALIBRATION_SUSPECTED)), None)
 
 
-def diagnose_rank(*, span_s, out, base, **inputs):
-    loaded = _inputs(**inputs)
-    _check_span(loaded[2], span_s=span_s, grf=inputs["grf"])
-    context = _context(loaded, span_s=span_s)
+def diagnose_rank(*, out, base, **inputs):
+    context = _context(**inputs)
     _rate_warning(context, source=inputs["grf"])
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
-    ranking = stage.rank(context)
+    # the bounds the diagnosis refits within: the fit stage's (fit.json objective.bounds), same options
+    ranking = {**stage.rank(context), "bounds": {p.address: [p.lower, p.upper] for p in context.free}}
     caution = _caution(inputs["fit_json"])
     files.write_json(out, {**ranking, "caution": caution} if caution else ranking)
 
@@ -117,15 +142,15 @@ def _stored(candidate):
     return {k: v for k, v in candidate.items() if k not in ("params", "seconds")}
 
 
-def diagnose_refit(*, span_s, base, ranking, slot, out, params_out, **inputs):
-    context = _context(_inputs(**inputs), base, span_s=span_s)
+def diagnose_refit(*, base, ranking, slot, out, params_out, **inputs):
+    context = _context(base, **inputs)
     record = stage.refit_slot(context, files.read_json(ranking), slot=slot, progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
 
-def diagnose_pair(*, span_s, base, ranking, singles, calibration, out, params_out, **inputs):
-    context = _context(_inputs(**inputs), base, span_s=span_s)
+def diagnose_pair(*, base, ranking, singles, calibration, out, params_out, **inputs):
+    context = _context(base, **inputs)
     record = stage.pair_slot(context, files.read_json(ranking), [files.read_json(p) for p in singles],
                              thresholds=thresholds(calibration), progress=_say)
     files.write_json(out, _stored(record))
@@ -153,16 +178,16 @@ def diagnose_conclude(*, ranking, singles, pair, calibration, grf, fitted, out, 
     print(diagnosis["finding"])
 
 
-def diagnose(*, span_s, calibration, out, figure, **inputs):
+def diagnose(*, calibration, out, figure, **inputs):
     """Every job in one process (for people; the workflow runs them as separate jobs)."""
     folder = Path(out).parent / "diagnosis"
-    diagnose_rank(span_s=span_s, out=folder / "ranking.json", base=folder / "base.yaml", **inputs)
+    diagnose_rank(out=folder / "ranking.json", base=folder / "base.yaml", **inputs)
     singles = []
     for slot in range(stage.TOP_K):
-        diagnose_refit(span_s=span_s, base=folder / "base.yaml", ranking=folder / "ranking.json", slot=slot,
+        diagnose_refit(base=folder / "base.yaml", ranking=folder / "ranking.json", slot=slot,
                        out=folder / f"refit_{slot + 1}.json", params_out=folder / f"refit_{slot + 1}.yaml", **inputs)
         singles.append(folder / f"refit_{slot + 1}.json")
-    diagnose_pair(span_s=span_s, base=folder / "base.yaml", ranking=folder / "ranking.json", singles=singles,
+    diagnose_pair(base=folder / "base.yaml", ranking=folder / "ranking.json", singles=singles,
                   calibration=calibration, out=folder / "pair.json", params_out=folder / "pair.yaml", **inputs)
     diagnose_conclude(ranking=folder / "ranking.json", singles=singles, pair=folder / "pair.json",
                       calibration=calibration, grf=inputs["grf"], fitted=inputs["fitted"], out=out, figure=figure)

@@ -14,6 +14,7 @@ import jsonschema
 from pipeline.adapters import files
 from pipeline.adapters.files import read_yaml
 from pipeline.errors import InputError
+from pipeline.options import subject_options_schema
 
 SCHEMA_DIR = Path(__file__).resolve().parents[2] / "workflow" / "schemas"
 
@@ -52,6 +53,9 @@ def _expected(error: jsonschema.ValidationError) -> tuple[str, str, object]:
         bound = error.validator_value
         sign = ">" if error.validator == "exclusiveMinimum" else ">="
         return field, f"a number {sign} {bound}", error.instance
+    if error.validator in ("minItems", "maxItems"):
+        return field, f"{'at least' if error.validator == 'minItems' else 'at most'} {error.validator_value} item(s)", \
+            error.instance
     if error.validator == "enum":
         return field, f"one of {error.validator_value}", error.instance
     if error.validator == "pattern":
@@ -72,13 +76,29 @@ def validate(document, *, schema_name: str, file) -> dict:
     _refuse_non_finite(document, file)
     validator_class = jsonschema.validators.validator_for(schema)
     errors = sorted(validator_class(schema).iter_errors(document), key=lambda e: list(e.absolute_path))
+    _raise_first(errors, file)
+    return _with_defaults(document, schema)
+
+
+def _raise_first(errors, file, prefix: str = "") -> None:
     if errors:
         # the deepest error of the first path is the most specific message
         error = errors[0]
         while error.context:
             error = min(error.context, key=lambda e: -len(e.absolute_path))
-        raise InputError(file, *_expected(error))
-    return _with_defaults(document, schema)
+        field, expected, got = _expected(error)
+        raise InputError(file, prefix + field if field != "<top level>" else prefix.rstrip("."), expected, got)
+
+
+def check_options(document, file) -> dict:
+    """subject.yaml's ``options:`` against the config's stage sections (pipeline.options): an unknown
+    or misspelt key is one line naming the file, the key and the known ones; the options as set."""
+    options = document.get("options") or {}
+    schema = subject_options_schema()
+    validator_class = jsonschema.validators.validator_for(schema)
+    _raise_first(sorted(validator_class(schema).iter_errors(options), key=lambda e: list(e.absolute_path)),
+                 file, prefix="options.")
+    return options
 
 
 def _refuse_non_finite(value, file, path=(), seen=None):
@@ -192,6 +212,7 @@ def load_subject(path) -> dict:
         check_name(trial, file=path, field=f"trials.{trial}")
     check_trial_files(path, document)
     check_distinct_recordings(path, document)
+    check_options(document, path)
     return document
 
 

@@ -1,4 +1,5 @@
 # Config and subjects, validated when the workflow is parsed; trials and paths.
+import copy
 import os
 import sys
 from pathlib import Path
@@ -9,6 +10,7 @@ from pipeline.adapters.subject import (check_workflow_config, config_origin, loa
                                        validate as validate_document)
 from pipeline.errors import InputError
 from pipeline.inertia.estimates import missing_inputs as missing_inertia_inputs
+from pipeline import options as stage_options
 
 
 def _stop(error):
@@ -24,6 +26,8 @@ def _config_error(error):
                                          command_line_values=dict(workflow.config_settings.config)))
 
 
+CONFIG_FILE = (workflow.configfiles or ["config"])[-1]
+USER_CONFIG = copy.deepcopy(dict(config))      # what the run set, before the defaults are filled in
 try:
     validate_document(config, schema_name="config", file="config")
     validate(config, "../schemas/config.schema.yaml")   # the same schema; fills in the defaults
@@ -51,6 +55,18 @@ def _load_subjects():
 
 
 SUBJECTS = _load_subjects()
+
+
+def options(subject):
+    """The subject's stage options: config/config.yaml (defaults filled in) with the subject.yaml's
+    ``options:`` over it (pipeline/options.py). Every rule reads its options here."""
+    return stage_options.effective(config, SUBJECTS[subject].get("options"))
+
+
+def option_sources(subject):
+    """section.key -> the file (or the schema default) each effective option came from."""
+    return stage_options.sources(USER_CONFIG, SUBJECTS[subject].get("options"), config_file=CONFIG_FILE,
+                                 subject_file=str(RAW / subject / "subject.yaml"))
 SOFT_TISSUE_ROLES = {"shank": "shank_test", "thigh": "thigh_test"}
 
 
