@@ -51,7 +51,7 @@ def test_the_paper_reproduction_regenerates_the_committed_result_and_leaves_it_a
 def test_the_diagnosis_benchmark_fits_with_the_runs_options(tmp_path, monkeypatch):
     """The benchmark's base fit and diagnosis take config/config.yaml's fit.* and diagnosis.* options,
     as the workflow's fit and diagnosis jobs do (a stand-in config widens the pad's bounds)."""
-    from benchmarks.diagnosis import run
+    from benchmarks.diagnosis import run, suite
     from pipeline.diagnosis import stage
     from pipeline.fit import staged
 
@@ -75,7 +75,7 @@ def test_the_diagnosis_benchmark_fits_with_the_runs_options(tmp_path, monkeypatc
     monkeypatch.setattr(staged, "staged_fit", fake_fit)
     monkeypatch.setattr(stage, "prepare", fake_prepare)
     with pytest.raises(Stop):
-        run.run_case(run.suite_cases("calibration", quick=True)[0])
+        run.base_job(suite.cases("calibration", subset="quick")[0])
     assert seen["fit"].pad_bound_factor == 30.0 and seen["fit"].max_evaluations == 7
     assert seen["diagnosis"] == (seen["fit"], 0.15, 7)
 
