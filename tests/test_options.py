@@ -28,7 +28,8 @@ DIAGNOSIS_JOBS = ("diagnose-rank", "diagnose-refit", "diagnose-pair")
 STAGED = ("fit", *DIAGNOSIS_JOBS)
 PATHS = {
     "forces.contact_threshold_n": [("forces", "contact_threshold_n")],
-    "forces.cop_threshold_n": [("ingest-forces", "cop_threshold_n"), ("forces", "cop_threshold_n")],
+    "forces.cop_threshold_n": [("ingest-forces", "cop_threshold_n"), ("forces", "cop_threshold_n"),
+                               ("opensim-trial", "cop_threshold_n")],
     "forces.min_flight_s": [("forces", "min_flight_s")],
     "forces.body_mass_tolerance_fraction": [("body-mass", "tolerance_fraction")],
     "forces.gravity_m_per_s2": [("body-mass", "gravity"), ("kinematics", "gravity_m_per_s2"),

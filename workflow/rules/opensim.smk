@@ -10,7 +10,7 @@ def opensim_outputs(subject):
     if model_outputs(subject):
         targets.append("opensim/model.osim")
         targets += [f"opensim/{trial}_{variant}_coordinates.mot" for trial in landing_trials(subject)
-                    for variant in config["simulate"]["variants"]]
+                    for variant in options(subject)["simulate"]["variants"]]
     return targets
 
 
@@ -51,7 +51,7 @@ rule opensim_trial:
         grf=OUT / "{subject}/opensim/{trial}_grf.mot",
         loads=OUT / "{subject}/opensim/{trial}_external_loads.xml",
     params:
-        cop_threshold_n=config["forces"]["cop_threshold_n"],
+        cop_threshold_n=lambda w: options(w.subject)["forces"]["cop_threshold_n"],
     log:
         OUT / "{subject}/logs/opensim/{trial}.log",
     shell:
