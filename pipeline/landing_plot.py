@@ -51,7 +51,11 @@ def landing_figure(grf_by_trial: dict, angles_by_trial: dict, /, *, title: str, 
                                 label=f"{trial} {segment}" if index == 0 or len(angles_by_trial) == 1 else None)
     angle_axes.set_ylabel("Segment angle from vertical,\nclockwise + (deg)")
     angle_axes.set_xlabel("Time from touchdown (ms)")
-    angle_axes.legend(fontsize=7, ncol=2)
+    if angle_axes.get_legend_handles_labels()[0]:
+        angle_axes.legend(fontsize=7, ncol=2)
+    else:       # landings with forces but no marker kinematics: say so instead of an empty legend
+        angle_axes.text(0.5, 0.5, "no marker kinematics for these landings", transform=angle_axes.transAxes,
+                        ha="center", va="center", color="0.4")
     for axes in (force_axes, angle_axes):
         axes.axvline(0.0, color="0.5", lw=0.8)
         axes.axvline(after_touchdown_ms, color="0.5", lw=0.8, ls=":")

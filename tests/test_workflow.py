@@ -162,11 +162,15 @@ def test_every_documented_output_is_rebuilt_when_missing(workflow_run):
     before = {name: (processed / name).read_bytes() for name in lost}
     for name in lost:
         (processed / name).unlink()
-    rerun = snakemake(work, "--rerun-incomplete")
+    # the lost files are what is under test: without the mtime trigger the jobs downstream of them
+    # (whose inputs come back byte for byte) are not rerun, which keeps the suite within its time
+    triggers = ("--rerun-triggers", "input", "params", "code", "software-env")
+    rerun = snakemake(work, "--rerun-incomplete", *triggers)
     assert rerun.returncode == 0, rerun.stderr[-3000:]
     for name in lost:
         assert (processed / name).read_bytes() == before[name], name
-    assert "Nothing to be done" in snakemake(work, "-n").stdout + snakemake(work, "-n").stderr
+    again = snakemake(work, "-n", *triggers)
+    assert "Nothing to be done" in again.stdout + again.stderr
 
 
 @pytest.mark.parametrize("key", ["markers", "forces"])

@@ -53,6 +53,12 @@ def write_fit_outputs(subject_dir, *, trials, body_mass_kg, with_table4=True) ->
     fit = Path(subject_dir) / "fit"
     (fit / "simulation").mkdir(parents=True, exist_ok=True)
     mapping = yaml.safe_load(SEED_PARAMETERS.read_text())
+    # the seed's bodies scaled to the subject's mass (masses and moments of inertia alike), so the
+    # parts keep the seed's share of the whole
+    scale = float(body_mass_kg) / mapping["body_mass_kg"]
+    for body in mapping["bodies"].values():
+        body["mass_kg"] *= scale
+        body["moment_of_inertia_kg_m2"] *= scale
     mapping["body_mass_kg"] = float(body_mass_kg)
     (fit / "parameters.yaml").write_text(yaml.safe_dump(mapping, sort_keys=False))
     params = parse_parameters(mapping)
