@@ -89,7 +89,8 @@ def test_the_calibration_subset_is_the_calibration_nulls_method_arm_alone():
 
 
 def test_the_workflow_plans_one_job_per_case_and_arm(tmp_path):
-    # a dry run (nothing runs): the quick subset's 10 bases and 13 arms, as suite.jobs lists them
+    # a dry run (nothing runs): the quick subset's bases and arms (a generator null among them), as
+    # suite.jobs lists them
     import subprocess
     import sys
     from pathlib import Path
@@ -102,4 +103,5 @@ def test_the_workflow_plans_one_job_per_case_and_arm(tmp_path):
     counts = {line.split()[0]: int(line.split()[1]) for line in result.stdout.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
     listed = jobs(subset="quick", ranges=("development",))
+    assert ("dev-gnull-r01", "method") in listed        # a generator null is planned like any case
     assert counts["arm"] == len(listed) and counts["base"] == len({case for case, _ in listed})

@@ -130,3 +130,36 @@ def test_results_md_says_which_subset_ran_and_with_what_command():
     assert "**The `quick` subset** of suite.yaml" in text and "not the full suite" in text
     assert "`python -m benchmarks.diagnosis --quick --cores 1` (1 core)" in text
     assert "### Final seeds\n\nNot run." in text
+
+
+def test_generator_nulls_are_counted_apart_and_together(monkeypatch):
+    # records as run.py writes them (the method's ranking and refits replaced by a stub verdict):
+    # two model-level nulls, one read as a false positive, and two generator nulls, both clean
+    import pipeline.diagnosis.stage as stage
+    from benchmarks.diagnosis.score import case_rows
+
+    said = {"dev-null-r01": "nothing_missing", "dev-null-r02": "extension_found",
+            "dev-gnull-r01": "nothing_missing", "dev-gnull-r02": "nothing_missing"}
+
+    def conclude(ranking, singles, pair, /, *, thresholds):
+        verdict = said[ranking["case"]]
+        return {"verdict": verdict, "extension": "viscera" if verdict == "extension_found" else None,
+                "before": {"rms_error_percent_span": 5.0},
+                "after": {"rms_error_percent_span": 4.0} if verdict == "extension_found" else None}
+
+    monkeypatch.setattr(stage, "conclude", conclude)
+    records = {}
+    for name in said:
+        kind = "generator_null" if "-gnull-" in name else "null"
+        spec = {"name": name, "range": "development", "kind": kind, "seed": 1}
+        records[name] = {"method": {"spec": spec, "answer": {"extension": None, "out_of_library": None, "noise_n": 1.0},
+                                    "ranking": {"case": name, "ranked": []}, "singles": [], "pair": None,
+                                    "seconds": 1.0}}
+    out = summary(case_rows(records, thresholds={}, detect={}))
+    kinds = out["by_null_kind"]
+    assert (kinds["generator"]["n_scored_nulls"], kinds["generator"]["null_false_positive_rate"]) == (2, 0.0)
+    assert kinds["generator"]["null_false_positive_upper95"] == pytest.approx(stats.upper_bound(0, 2))
+    assert (kinds["model"]["n_scored_nulls"], kinds["model"]["null_false_positive_rate"]) == (2, 0.5)
+    assert out["n_scored_nulls"] == 4 and out["null_false_positive_rate"] == pytest.approx(0.25)
+    assert out["null_false_positive_upper95"] == pytest.approx(stats.upper_bound(1, 4))
+    assert out["counts"]["generator_nulls"] == 2

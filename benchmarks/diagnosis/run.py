@@ -7,7 +7,8 @@ thresholds afterwards. Answer keys ride in the records, for the scorer only.
     python -m benchmarks.diagnosis.run oracle --case ... --base ... --out .../oracle.json
     python -m benchmarks.diagnosis.run oracle-viscera --case cal-null-r01 --base ... --out ...
 
-* base: the case built from its seed (cases.py), fitted as the fit stage fits
+* base: the case built from its seed (cases.py; a generator null: generated.py, the synthetic
+  subject's files read back through the workflow's adapters in a temporary folder), fitted as the fit stage fits
   (pipeline.fit.staged.staged_fit), refitted over the diagnosis span (pipeline.diagnosis.stage.prepare);
 * method: today's diagnosis on that base (rank, the three refits, the pair: the workflow's functions);
 * oracle: the truth's structure handed over, two ways: (a) fitted from the a-priori model as a subject
@@ -36,7 +37,7 @@ ROOT = HERE.parents[1]
 # what a record depends on: the model, the pipeline, and the benchmark's case building and jobs (not
 # its scoring, not suite.yaml's bookkeeping, not the calibrated thresholds, which score.py applies)
 FINGERPRINTED = ("model", "pipeline", "config", "workflow/schemas", "benchmarks/diagnosis/cases.py",
-                 "benchmarks/diagnosis/run.py", "benchmarks/diagnosis/suite.py")
+                 "benchmarks/diagnosis/generated.py", "benchmarks/diagnosis/run.py", "benchmarks/diagnosis/suite.py")
 CONFIG = ROOT / "config" / "config.yaml"        # the run's options, as the workflow reads them
 
 
@@ -80,13 +81,22 @@ def _prepared(case, params, *, max_evaluations: int | None = None):
                          max_evaluations=options.max_evaluations if max_evaluations is None else max_evaluations)
 
 
+def build(spec: dict):
+    """The case of ``spec``: a generator null from pipeline.synthetic's files through the workflow's
+    adapters (generated.py), any other from the model (cases.py)."""
+    if spec["kind"] == "generator_null":
+        from benchmarks.diagnosis.generated import build_generator_null
+        return build_generator_null(spec)
+    from benchmarks.diagnosis.cases import build_case
+    return build_case(spec)
+
+
 def base_job(spec: dict) -> dict:
     """The case's base as the fit stage and the diagnosis's span refit leave it."""
-    from benchmarks.diagnosis.cases import build_case
     from pipeline.fit.staged import staged_fit
 
     started = time.perf_counter()
-    case = build_case(spec)
+    case = build(spec)
     staged = staged_fit(case.model, fit_trial=case.trials[0], options=_options()[0])
     context = _prepared(case, staged.params)
     return {"spec": spec, "answer": case.answer, "base": context.base.to_mapping(),
@@ -96,10 +106,9 @@ def base_job(spec: dict) -> dict:
 def _context(spec: dict, base: dict):
     """The case and its diagnosis context rebuilt from the stored base (one engine evaluation, as
     the workflow's refit jobs rebuild it)."""
-    from benchmarks.diagnosis.cases import build_case
     from model import parse_parameters
 
-    case = build_case(spec)
+    case = build(spec)
     return case, _prepared(case, parse_parameters(base["base"]), max_evaluations=1)
 
 

@@ -20,7 +20,8 @@ The measures (docs/diagnosis.md, "Benchmark"), per seed range (development; fina
   library name that is not the truth;
 * null_false_positive_rate: the share of scored nulls not read ``nothing_missing``, with its
   one-sided 95 % Clopper-Pearson upper bound; by_null_kind splits it (model: cases.py's nulls;
-  generator: nulls made by pipeline.synthetic through the readers, not built yet, so n = 0);
+  generator: nulls made by pipeline.synthetic and read back through the workflow's adapters,
+  generated.py; the row's kind is the spec's, generator_null);
 * out_of_library_unexplained_rate, each out-of-library case with its oracle gain;
 * top1_accuracy: right name over every in-library case, detectable or not (the earlier headline,
   kept for comparison);

@@ -2,12 +2,13 @@
 
 A spec is what cases.build_case reads (name, seed, extension, out_of_library, nuisance, noise_n)
 plus what the scorer groups by: range (calibration | development | final), kind (null | sweep |
-pair | out_of_library), and for a sweep case its extension, size index
+pair | out_of_library | generator_null: a null made by pipeline.synthetic and read back through
+the workflow's adapters, generated.py), and for a sweep case its extension, size index
 and size in the extension's own unit. The oracle arm runs on every case with an effect, and on the
 first ``oracle_nulls`` calibration nulls (one job per null and extension: the oracle's null
 distribution).
 
-Names: ``<range>-<kind>-...`` (dev-sweep-viscera-z3-r1, fin-null-r07, cal-null-r12): none collides with a subject's name.
+Names: ``<range>-<kind>-...`` (dev-sweep-viscera-z3-r1, fin-null-r07, dev-gnull-r01, cal-null-r12): none collides with a subject's name.
 """
 from __future__ import annotations
 
@@ -18,7 +19,7 @@ import yaml
 HERE = Path(__file__).resolve().parent
 PREFIX = {"calibration": "cal", "development": "dev", "final": "fin"}
 # seeds within a range: calibration nulls from its start; the scored kinds each in their own block
-BLOCK = {"sweep": 0, "pair": 5000, "out_of_library": 6000, "null": 7000}
+BLOCK = {"sweep": 0, "pair": 5000, "out_of_library": 6000, "null": 7000, "generator_null": 8000}
 
 
 def load(path=HERE / "suite.yaml") -> dict:
@@ -46,6 +47,7 @@ def full_subset(suite: dict) -> dict:
     """The whole suite in the form of a subset (suite.yaml ``subsets``)."""
     return {"extensions": {n: s["sizes"] for n, s in suite["sweep"]["extensions"].items()},
             "seeds_per_size": suite["sweep"]["seeds_per_size"], "model_nulls": suite["nulls"]["model"],
+            "generator_nulls": suite["nulls"]["generator"],
             "calibration_nulls": suite["calibration"]["nulls"],
             "oracle_nulls": suite["calibration"]["oracle_nulls"], "out_of_library": suite["out_of_library"]["kinds"],
             "pairs": len(suite["pairs"])}
@@ -83,6 +85,9 @@ def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -
     for k in range(q["model_nulls"]):
         out.append({"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + BLOCK["null"] + k, "kind": "null",
                     "nuisance": True})
+    for k in range(q["generator_nulls"]):
+        out.append({"name": f"{prefix}-gnull-r{k + 1:02d}", "seed": start + BLOCK["generator_null"] + k,
+                    "kind": "generator_null"})
     for spec in out:
         spec["range"] = which
     return out

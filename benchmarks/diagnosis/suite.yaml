@@ -67,6 +67,11 @@ sweep:                          # each library extension at log-spaced sizes, fr
       fixed: {}
 nulls:
   model: 30                     # model-level nulls per range (cases.py): the false-positive rate's n
+  # generator-made nulls per range (generated.py: pipeline.synthetic's files through the workflow's
+  # adapters). 20: with the 30 model ones, 50 scored nulls (one-sided 95 % bound 5.8 % at 0 false
+  # positives); alone, 20 bound their own rate at 14 %, and a rate of 15 % on user-like data would show
+  # at least one false positive in 96 % of runs (0.85^20 = 4 %). A base and a method job each.
+  generator: 20
 out_of_library:                 # cases.py RIDERS_OUT_OF_LIBRARY, one seed each per range
   kinds: [forefoot_fat_pad, hamstring_mass, forefoot_fat_pad_large, hamstring_mass_large]
 pairs:                          # two effects at once (truth: both names)
@@ -77,11 +82,12 @@ pairs:                          # two effects at once (truth: both names)
 # so a subset's records are reused when more is run into the same folder.
 subsets:
   quick:                        # checks the instrument end to end in 10 minutes on 2 idle cores
-    # (23 jobs; the oracle nulls only for the one extension swept; its figures are too few to judge the
+    # (25 jobs; the oracle nulls only for the one extension swept; its figures are too few to judge the
     # method by: 3 scored nulls bound a false-positive rate only below 63 %)
     extensions: {heel_pad_bottoming: [1.0e+8, 1.0e+9, 1.0e+10]}
     seeds_per_size: 1
     model_nulls: 3
+    generator_nulls: 1
     calibration_nulls: 0
     oracle_nulls: 4
     out_of_library: []
@@ -97,6 +103,7 @@ subsets:
       plate_dynamics: [1.061e-4, 2.894e-4, 7.958e-4]
     seeds_per_size: 1
     model_nulls: 8
+    generator_nulls: 4
     calibration_nulls: 0
     oracle_nulls: 4
     out_of_library: [forefoot_fat_pad_large, hamstring_mass_large]
@@ -105,6 +112,7 @@ subsets:
     extensions: {}              # --recalibrate (then python -m benchmarks.diagnosis.calibrate DIR --write)
     seeds_per_size: 1
     model_nulls: 0
+    generator_nulls: 0
     calibration_nulls: 59
     oracle_nulls: 0
     out_of_library: []

@@ -1,0 +1,82 @@
+"""The diagnosis benchmark's generator nulls: a synthetic subject with nothing concealed, written in
+the lab's file formats to a temporary folder and read back by the workflow's own adapters, built
+the same from the same seed; what the readers recover matches the generator's truth within what its
+plate noise allows; the suite lists them in the quick and session subsets with a method arm only."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from benchmarks.diagnosis.generated import build_generator_null, subject_spec
+from benchmarks.diagnosis.suite import all_cases, jobs, load
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+@pytest.fixture(scope="module")
+def spec():
+    return all_cases(subset="quick")["dev-gnull-r01"]
+
+
+@pytest.fixture(scope="module")
+def case(spec):
+    return build_generator_null(spec)
+
+
+def test_the_case_is_the_same_from_the_same_seed(spec, case):
+    again = build_generator_null(spec)
+    assert [t.name for t in again.trials] == [t.name for t in case.trials] == ["drop01", "drop02", "drop03"]
+    for a, b in zip(again.trials, case.trials):
+        assert np.array_equal(a.grf_y_n, b.grf_y_n) and a.initial == b.initial
+    assert again.model.to_mapping() == case.model.to_mapping()
+    # another seed is another subject (anthropometry, drop height, touchdown)
+    template = {"truth": {"values": {"body_mass_kg": 85.0, "heel.normal.a": 2e10}}, "anthropometry": {},
+                "drop_height_m": 0.43, "lab": {"plate": {}},
+                "landings": {"touchdown": {"angles_deg": {"foot": -92.0}}}}
+    one, _ = subject_spec(spec, template)
+    other, _ = subject_spec({**spec, "seed": spec["seed"] + 1}, template)
+    assert one["drop_height_m"] != other["drop_height_m"]
+    assert one["anthropometry"]["body_mass_kg"] != other["anthropometry"]["body_mass_kg"]
+
+
+def test_nothing_is_concealed(case):
+    g = case.answer["generator"]
+    assert g["extensions"] == {} and case.answer["extension"] is None and case.answer["out_of_library"] is None
+    # the generator's truth has no body the subject's model lacks (no viscera, no extra rider)
+    assert set(g["truth_bodies"]) == set(case.model.bodies)
+
+
+def test_the_readers_recover_the_generators_truth(case):
+    g = case.answer["generator"]
+    # body mass from the plate's quiet standing: the Fz offset drifts 1 N/s (PlateNoise) over the
+    # ~1.5 s between the flight baseline and the standing window, about 1.5 N or 0.15 kg, and the
+    # wobbling masses still settle; 1 % (about 0.9 kg) bounds both, a fifth of the pipeline's own 5 % flag
+    assert g["plate_body_mass_kg"] == pytest.approx(g["body_mass_kg"], rel=0.01)
+    # the peak of the landing GRF the fit reads against the plate's noise-free record (amplifier and
+    # sampling included): white noise 1 N SD on Fz, the drift's 0.3 s to the peak, the ADC's step;
+    # 10 N is ten noise SDs, under 0.1 % of a 15 kN peak
+    for trial, truth in g["peak_grf_recorded_n"].items():
+        assert g["recovered_peak_grf_n"][trial] == pytest.approx(truth, abs=10.0)
+    # the unloaded plate before touchdown carries the plate's noise, its offset removed
+    assert case.flight_noise_n.size > 100
+    assert abs(np.mean(case.flight_noise_n)) < 0.5 and 0.5 < np.std(case.flight_noise_n) < 2.0
+
+
+def test_nothing_is_written_under_the_repository(case):
+    assert not list(ROOT.glob(f"**/{case.answer['generator']['subject']}*"))
+
+
+def test_quick_and_session_list_generator_nulls_with_a_method_arm_only():
+    suite = load()
+    for subset in ("quick", "session"):
+        arms = {}
+        for name, arm in jobs(subset=subset, ranges=("development",)):
+            arms.setdefault(name, set()).add(arm)
+        generated = {n: a for n, a in arms.items() if "-gnull-" in n}
+        assert len(generated) == suite["subsets"][subset]["generator_nulls"] >= 1
+        assert all(a == {"method"} for a in generated.values())
+    assert not [n for n, _ in jobs(subset="calibration", recalibrate=True) if "-gnull-" in n]
+    specs = [c for c in all_cases().values() if c["kind"] == "generator_null"]
+    assert len(specs) == 2 * suite["nulls"]["generator"]          # development and final
