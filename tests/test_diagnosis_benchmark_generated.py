@@ -21,12 +21,19 @@ def spec():
 
 
 @pytest.fixture(scope="module")
-def case(spec):
-    return build_generator_null(spec)
+def config():
+    from pipeline.adapters.subject import load_config
+
+    return load_config(ROOT / "config" / "config.yaml")
 
 
-def test_the_case_is_the_same_from_the_same_seed(spec, case):
-    again = build_generator_null(spec)
+@pytest.fixture(scope="module")
+def case(spec, config):
+    return build_generator_null(spec, config=config)
+
+
+def test_the_case_is_the_same_from_the_same_seed(spec, case, config):
+    again = build_generator_null(spec, config=config)
     assert [t.name for t in again.trials] == [t.name for t in case.trials] == ["drop01", "drop02", "drop03"]
     for a, b in zip(again.trials, case.trials):
         assert np.array_equal(a.grf_y_n, b.grf_y_n) and a.initial == b.initial
@@ -80,3 +87,17 @@ def test_quick_and_session_list_generator_nulls_with_a_method_arm_only():
     assert not [n for n, _ in jobs(subset="calibration", recalibrate=True) if "-gnull-" in n]
     specs = [c for c in all_cases().values() if c["kind"] == "generator_null"]
     assert len(specs) == 2 * suite["nulls"]["generator"]          # development and final
+
+
+def test_the_base_job_builds_it_with_the_runs_options(spec, tmp_path, monkeypatch):
+    # the stages read the same config/config.yaml the run's fit and diagnosis take (run.CONFIG)
+    import yaml
+
+    from benchmarks.diagnosis import generated, run
+
+    config = tmp_path / "config.yaml"
+    config.write_text(yaml.safe_dump({"subjects": ["S01"], "forces": {"contact_threshold_n": 35.0}}))
+    monkeypatch.setattr(run, "CONFIG", config)
+    seen = {}
+    monkeypatch.setattr(generated, "build_generator_null", lambda s, /, *, config: seen.update(config) or "case")
+    assert run.build(spec) == "case" and seen["forces"]["contact_threshold_n"] == 35.0

@@ -31,7 +31,6 @@ from benchmarks.diagnosis.cases import Case
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "pipeline" / "synthetic" / "specs" / "S01.yaml"
-CONFIG = ROOT / "config" / "config.yaml"
 DEFAULTS = ROOT / "model" / "params" / "defaults.yaml"
 LANDINGS = 3                        # drop01 fitted, drop02-03 held out (as every benchmark case)
 TEMPLATE_MASS_KG = 85.0             # S01's truth masses sum to it (S01.yaml)
@@ -144,15 +143,16 @@ def _through_the_workflow(subject_yaml: Path, work: Path, *, trials: dict, confi
             "landing": {n: t(n, "landing_kinematics.json") for n in landings}}
 
 
-def build_generator_null(spec: dict, /, *, keep: Path | None = None) -> Case:
+def build_generator_null(spec: dict, /, *, config: dict, keep: Path | None = None) -> Case:
     """The generator null of case ``spec`` (module docstring); deterministic in ``spec['seed']``.
-    ``keep``: a folder to work in and leave behind (tests); default a temporary one, removed."""
+    ``config``: the run's options (config/config.yaml as pipeline.adapters.subject.load_config
+    reads it: forces.*, markers.*, kinematics.*), as the workflow passes them to its stages.
+    ``keep``: a folder to work in and leave behind (to look at); default a temporary one, removed."""
     from model.files import read_parameter_file
     from pipeline.adapters import files
     from pipeline.adapters.diagnosis import QUIET_WINDOW_S
     from pipeline.adapters.fit import _read_trial
     from pipeline.adapters.lab_files import write_subject
-    from pipeline.adapters.subject import load_config
     from pipeline.synthetic.cli import base_of, load_spec
     from pipeline.synthetic.subject import build_subject
 
@@ -164,7 +164,7 @@ def build_generator_null(spec: dict, /, *, keep: Path | None = None) -> Case:
         folder = work / "raw" / subject.name
         write_subject(folder, subject, answer_path=work / "answers" / f"{subject.name}.answer.yaml")
         paths = _through_the_workflow(folder / "subject.yaml", work / "processed" / subject.name,
-                                      trials=subject.subject_yaml["trials"], config=load_config(CONFIG))
+                                      trials=subject.subject_yaml["trials"], config=config)
         model = read_parameter_file(paths["params"])
         table = files.read_csv(paths["grf"])
         trials = [_read_trial(n, paths["touchdown"][n], paths["landing"][n], table, model)[0]

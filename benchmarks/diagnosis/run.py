@@ -86,7 +86,8 @@ def build(spec: dict):
     adapters (generated.py), any other from the model (cases.py)."""
     if spec["kind"] == "generator_null":
         from benchmarks.diagnosis.generated import build_generator_null
-        return build_generator_null(spec)
+        from pipeline.adapters.subject import load_config
+        return build_generator_null(spec, config=load_config(CONFIG))
     from benchmarks.diagnosis.cases import build_case
     return build_case(spec)
 
