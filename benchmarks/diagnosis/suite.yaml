@@ -83,7 +83,8 @@ pairs:                          # two effects at once (truth: both names)
 subsets:
   quick:                        # checks the instrument end to end in 10 minutes on 2 idle cores
     # (25 jobs; the oracle nulls only for the one extension swept; its figures are too few to judge the
-    # method by: 3 scored nulls bound a false-positive rate only below 63 %)
+    # method by: 4 scored nulls, 3 model-level and 1 generator-made, bound a false-positive rate only
+    # below 53 %)
     extensions: {heel_pad_bottoming: [1.0e+8, 1.0e+9, 1.0e+10]}
     seeds_per_size: 1
     model_nulls: 3
