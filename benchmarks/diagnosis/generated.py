@@ -37,8 +37,11 @@ TEMPLATE_MASS_KG = 85.0             # S01's truth masses sum to it (S01.yaml)
 # the seeded variation (estimates of a plausible adult cohort and of a lab's drop-landing protocol)
 MASS_KG = (65.0, 100.0)             # body mass, uniform; every mass, inertia and coupling scaled with it
 DROP_HEIGHT_M = (0.30, 0.55)        # uniform (the seed's subject: 0.43 m)
-ANGLE_SHIFT_DEG = 2.0               # each mean touchdown angle shifted uniform +-2 deg
-FORWARD_M_PER_S = (0.0, 0.2)        # mean forward speed at touchdown, uniform
+ANGLE_SHIFT_DEG = 2.0               # each mean touchdown angle shifted uniform +-2 deg, but the foot's:
+FOOT_SHIFT_DEG = (-2.0, 1.0)        # -94 to -91 deg, heel first with its trial spread (a foot nearer -90
+                                    # puts the forefoot below the ground when the heel touches)
+FORWARD_M_PER_S = (0.05, 0.15)      # mean forward speed at touchdown, uniform (S01: 0.10; near 0 the
+                                    # simulated subject rocks back on its heels, toe 7 cm up)
 HEEL_PAD_FACTOR = 1.25              # heel.normal.a log-uniform within x/1.25
 PLATES = ("bertec", "bridge")       # C3D TYPE 2 or TYPE 4
 PLATE_NOISE_FZ_N = 1.0              # pipeline.synthetic.plate.PlateNoise's Fz white noise [N] (answer only)
@@ -68,7 +71,8 @@ def subject_spec(spec: dict, template: dict) -> tuple[dict, dict]:
     out["anthropometry"] = {**out["anthropometry"], "body_mass_kg": round(mass, 1)}   # the lab's scale
     out["drop_height_m"] = round(float(rng.uniform(*DROP_HEIGHT_M)), 3)
     touchdown = out["landings"]["touchdown"]
-    touchdown["angles_deg"] = {k: float(v) + float(rng.uniform(-ANGLE_SHIFT_DEG, ANGLE_SHIFT_DEG))
+    touchdown["angles_deg"] = {k: float(v) + float(rng.uniform(*(FOOT_SHIFT_DEG if k == "foot" else
+                                                                 (-ANGLE_SHIFT_DEG, ANGLE_SHIFT_DEG))))
                                for k, v in touchdown["angles_deg"].items()}
     touchdown["forward_m_per_s"] = float(rng.uniform(*FORWARD_M_PER_S))
     out["landings"]["trials"] = LANDINGS
