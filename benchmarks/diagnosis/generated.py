@@ -157,11 +157,13 @@ def build_generator_null(spec: dict, /, *, config: dict, keep: Path | None = Non
     from pipeline.adapters.diagnosis import QUIET_WINDOW_S
     from pipeline.adapters.fit import _read_trial
     from pipeline.adapters.lab_files import write_subject
+    from pipeline.adapters.subject import validate
     from pipeline.synthetic.cli import base_of, load_spec
     from pipeline.synthetic.subject import build_subject
 
     template = load_spec(TEMPLATE)
     synthetic, varied = subject_spec(spec, template)
+    synthetic = validate(synthetic, schema_name="synthetic-spec", file=TEMPLATE)    # as a suite's subjects
     subject = build_subject(synthetic, base=base_of(template, spec_path=TEMPLATE))
     with tempfile.TemporaryDirectory(prefix="gnull-") as scratch:
         work = Path(keep) if keep is not None else Path(scratch)
