@@ -1,5 +1,7 @@
-"""Bad input through the real command line: one line naming file and field, exit 2,
-no traceback, and nothing half-written in the output folder."""
+"""Bad input through the command line: one line naming file and field, exit 2,
+no traceback, and nothing half-written in the output folder. The commands run in this
+process through the same entry (tests/support/cli.py); one case also through a real
+interpreter, so the exit status a shell sees is checked too."""
 import subprocess
 import sys
 from pathlib import Path
@@ -7,13 +9,16 @@ from pathlib import Path
 import numpy as np
 import pytest
 
+from tests.support.cli import run_pipeline
 from tests.support.synthetic_subject import (add_opensim_landing, edit_subject, landing_trial, write_forces_mot,
                                              write_subject, write_trc)
 
 
-def run(*args, cwd=None):
-    return subprocess.run([sys.executable, "-m", "pipeline", *map(str, args)],
-                          capture_output=True, text=True, cwd=cwd)
+run = run_pipeline
+
+
+def run_interpreter(*args):
+    return subprocess.run([sys.executable, "-m", "pipeline", *map(str, args)], capture_output=True, text=True)
 
 
 def assert_one_line_error(result, *fragments):
@@ -54,6 +59,12 @@ def test_inspect_rejects_bad_files(tmp_path, name, content, field):
     path = tmp_path / name
     path.write_text(content)
     assert_one_line_error(run("inspect", path), name, field)
+
+
+def test_a_shell_sees_exit_status_2_and_one_line(tmp_path):
+    path = tmp_path / "empty.trc"
+    path.write_text("")
+    assert_one_line_error(run_interpreter("inspect", path), "empty.trc", "file")
 
 
 def test_marker_named_in_subject_but_missing_from_file(subject, tmp_path):

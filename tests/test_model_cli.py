@@ -1,5 +1,4 @@
 """``python -m model simulate``: works on the seed file; bad input is one line, exit 2."""
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -7,13 +6,20 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from tests.support.cli import run_model
+
 ROOT = Path(__file__).resolve().parents[1]
 SEED = ROOT / "model" / "params" / "pain_challis_2006.yaml"
 
 
-def run(*args):
-    return subprocess.run([sys.executable, "-m", "model", *map(str, args)], cwd=ROOT,
-                          capture_output=True, text=True, timeout=300)
+# in this process (tests/support/cli.py); the exit status a shell sees: test_a_shell_sees_exit_status_2
+run = run_model
+
+
+def test_a_shell_sees_exit_status_2(tmp_path):
+    completed = subprocess.run([sys.executable, "-m", "model", "simulate", str(tmp_path / "absent.yaml"),
+                                "--out", str(tmp_path / "x.csv")], cwd=ROOT, capture_output=True, text=True)
+    _one_line(completed, "file: expected a readable parameter file")
 
 
 def test_cli_writes_the_table(tmp_path):

@@ -6,16 +6,15 @@ plus fit-stage outputs in the contract's layout (tests/support/fit_fixture.py)."
 import io
 import re
 import shutil
-import subprocess
-import sys
 
 import pandas as pd
 import pytest
 from pypdf import PdfReader
 
 from pipeline.report import TITLES
+from tests.support.cli import run_pipeline
 from tests.support.fit_fixture import FITTED, write_fit_outputs
-from tests.support.workflow import REPO, snakemake
+from tests.support.workflow import snakemake
 
 HEADINGS = [f"{number}. {title}" for number, title in enumerate(TITLES, start=1)]
 
@@ -29,9 +28,7 @@ def joined(pages) -> str:
     return re.sub(r"\s+", " ", "\n".join(pages))
 
 
-def report_cli(*args):
-    return subprocess.run([sys.executable, "-m", "pipeline", *map(str, args)], capture_output=True, text=True,
-                          cwd=REPO)
+report_cli = run_pipeline          # in this process (tests/support/cli.py)
 
 
 @pytest.fixture(scope="module")

@@ -2,6 +2,7 @@
 OpenCap subject and the seed subject; then a second run must have nothing to do,
 raw/ must be untouched, and a typo in subject.yaml must stop the run with one line."""
 import math
+import os
 
 import pandas as pd
 import pytest
@@ -152,7 +153,8 @@ def test_typo_in_config_names_the_key(tmp_path):
 
 def test_every_documented_output_is_rebuilt_when_missing(workflow_run):
     """After Ctrl-C Snakemake deletes the outputs of running jobs; intermediate files
-    were then never rebuilt ("Nothing to be done"). Each is rebuilt, byte for byte."""
+    were then never rebuilt ("Nothing to be done"). The plan of a plain run rebuilds
+    each, and its job rebuilds it byte for byte."""
     work, *_ = workflow_run
     processed = work / "processed"
     lost = ["opencap-s5/body_mass.json", "opencap-s5/trials/DJ1/forces.csv", "opencap-s5/trials/DJ1/events.json",
@@ -160,17 +162,33 @@ def test_every_documented_output_is_rebuilt_when_missing(workflow_run):
             "synthetic-01/trials/shank01/forces_raw.json", "pain-challis-2006/inertia/checks.json",
             "synthetic-01/softtissue/thigh_spectrum.png"]
     before = {name: (processed / name).read_bytes() for name in lost}
+    times = {name: (processed / name).stat() for name in lost}
     for name in lost:
         (processed / name).unlink()
-    # the lost files are what is under test: without the mtime trigger the jobs downstream of them
-    # (whose inputs come back byte for byte) are not rerun, which keeps the suite within its time
-    triggers = ("--rerun-triggers", "input", "params", "code", "software-env")
-    rerun = snakemake(work, "--rerun-incomplete", *triggers)
-    assert rerun.returncode == 0, rerun.stderr[-3000:]
-    for name in lost:
-        assert (processed / name).read_bytes() == before[name], name
-    again = snakemake(work, "-n", *triggers)
-    assert "Nothing to be done" in again.stdout + again.stderr
+    try:
+        # a plain run plans a job for every lost file (and reruns what depends on it)
+        plan = snakemake(work, "-n")
+        assert plan.returncode == 0, plan.stderr[-3000:]
+        reasons = [line.split("reason:", 1)[1] for line in (plan.stdout + plan.stderr).splitlines()
+                   if "reason:" in line]
+        missing = {path.strip() for reason in reasons for part in reason.split(";")
+                   if part.strip().startswith("Missing output files:") for path in part.split(":", 1)[1].split(",")}
+        assert {f"processed/{name}" for name in lost} <= missing, sorted(missing)
+        # those jobs, run alone, give the same bytes, so the jobs downstream find their inputs unchanged
+        triggers = ("--rerun-triggers", "input", "params", "code", "software-env")
+        rebuilt = snakemake(work, *[f"processed/{name}" for name in lost], *triggers)
+        assert rebuilt.returncode == 0, rebuilt.stderr[-3000:]
+        for name in lost:
+            assert (processed / name).read_bytes() == before[name], name
+        again = snakemake(work, "-n", *triggers)
+        assert "Nothing to be done" in again.stdout + again.stderr
+    finally:
+        # the session's later tests read these files, and run Snakemake with its mtime trigger:
+        # the files as they were, times included, so nothing downstream looks out of date
+        for name in lost:
+            if not (processed / name).exists():
+                (processed / name).write_bytes(before[name])
+            os.utime(processed / name, ns=(times[name].st_atime_ns, times[name].st_mtime_ns))
 
 
 @pytest.mark.parametrize("key", ["markers", "forces"])
