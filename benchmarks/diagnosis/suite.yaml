@@ -19,10 +19,10 @@ ranges:
   calibration: {seeds_from: 1000}
   development: {seeds_from: 20000}
   final: {seeds_from: 70000}
-# The commit whose method the final range measures (the baseline: the method on main when the
-# benchmark became an instrument, after the probe's shared cutoff; this branch leaves pipeline/diagnosis/
-# as it is there). The final range has not been run.
-design_commit: 14baa14
+# The commit whose method the final range measures (the baseline: today's diagnosis, unchanged in
+# pipeline/diagnosis/ since the benchmark became an instrument but for the coarse-force-rate weights,
+# which leave 1200 Hz recordings as they were). The session subset's final range was run once at it.
+design_commit: 22d36a7
 calibration:
   nulls: 59                     # n + 1 = 60: the 95 % order statistic is the 57th value, exactly 5 %
   oracle_nulls: 30              # of these, the first n also run the oracle arm (its null distribution)
