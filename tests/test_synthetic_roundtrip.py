@@ -88,6 +88,7 @@ def roundtrip(tmp_path_factory):
     # report add nothing to them (the whole chain runs end to end in the session workflow fixture)
     targets = [f"processed/{name}/{path}" for name in SUBJECTS
                for path in ("landings.csv", "inertia/table1.csv", "softtissue/shank.json", "softtissue/thigh.json")]
+    targets += s01_opensim_targets(config)
     result = subprocess.run([sys.executable, "-m", "snakemake", "--snakefile", str(code / "Snakefile"),
                              "--cores", "2", "--directory", str(run), *targets], env=env, capture_output=True,
                             text=True)
@@ -95,6 +96,18 @@ def roundtrip(tmp_path_factory):
     for name in SUBJECTS[1:]:
         answers[name] = yaml.safe_load((suite / "answers" / f"{name}.answer.yaml").read_text())
     return {"run": run, "code": code, "where": where, "result": result, "answers": answers, "config": config}
+
+
+def s01_opensim_targets(config) -> list[str]:
+    """S01's hand-off to OpenSim (workflow/rules/opensim.smk): the model, and per landing its markers,
+    plate loads and the simulated landing of every variant as coordinates."""
+    trials = yaml.safe_load((REPO / "raw" / "S01" / "subject.yaml").read_text())["trials"]
+    landings = [name for name, entry in trials.items() if entry["role"] == "landing"]
+    variants = config.get("simulate", {}).get("variants") or settings.default("simulate", "variants")
+    folder = "processed/S01/opensim"
+    return [f"{folder}/model.osim"] + [f"{folder}/{trial}_{name}" for trial in landings
+                                       for name in ("markers.trc", "grf.mot", "external_loads.xml")] \
+        + [f"{folder}/{trial}_{variant}_coordinates.mot" for trial in landings for variant in variants]
 
 
 def _processed(roundtrip, subject, *parts):
@@ -239,3 +252,13 @@ def test_table1_where_the_subject_gives_its_inertia(roundtrip, subject):
             if name == bone:
                 assert row["moment_of_inertia_kg_m2"] == pytest.approx(expected["moment_of_inertia_kg_m2"], rel=1e-8)
                 assert row["length_m"] == pytest.approx(expected["length_m"], rel=1e-8)
+
+
+def test_s01_export_passes_opensims_checks(roundtrip, tmp_path):
+    """The demo subject's processed/S01/opensim/ in OpenSim itself (tests/support/opensim_checks.py,
+    docs/opensim.md), inverse kinematics on its exported markers within 1 cm RMS."""
+    from tests.support.opensim_checks import assert_export_passes
+
+    assert roundtrip["result"].returncode == 0, roundtrip["result"].stderr[-4000:]
+    found = assert_export_passes(_processed(roundtrip, "S01"), tmp_path, ik_bound_m=0.01)
+    assert sorted(found["ik_rms_m"]) == ["drop01", "drop02"]

@@ -401,20 +401,11 @@ def test_opensim_export_passes_opensims_checks(workflow_run, tmp_path):
     OpenCap's landmarks are means of left and right markers, which drift sideways where the
     planar model cannot follow (docs/opensim.md): its bound, 5 cm, only tells a marker on the
     wrong body (a segment's length, 25 cm or more) from the model's own limits."""
-    from model.files import read_parameter_file
-    from tests.support.opensim_checks import check_export
+    from tests.support.opensim_checks import assert_export_passes
 
     work, *_ = workflow_run
     for subject, ik_bound_m in (("synthetic-01", 0.01), ("opencap-s5", 0.05)):
-        folder = work / "processed" / subject
-        params = read_parameter_file(folder / "model" / "parameters.yaml")
-        found = check_export(folder, tmp_path / subject)
-        assert found["mass_kg"] == pytest.approx(sum(b.mass_kg for b in params.plan.bodies.values()), rel=1e-9)
-        assert found["bodies"] == len(params.plan.bodies)
-        assert found["ik_rms_m"] and all(rms <= ik_bound_m for rms in found["ik_rms_m"].values()), found["ik_rms_m"]
-        assert all(bodies == ["foot"] for bodies in found["loads_on"].values()), found["loads_on"]
-        assert len(found["replay_error_m"]) == 3 * len(found["ik_rms_m"])      # three variants a landing
-        assert all(error <= 1e-3 for error in found["replay_error_m"].values()), found["replay_error_m"]
+        assert_export_passes(work / "processed" / subject, tmp_path / subject, ik_bound_m=ik_bound_m)
 
 
 def test_a_subjects_widened_fit_bounds_reach_its_fit_diagnosis_and_report_alone(workflow_run):

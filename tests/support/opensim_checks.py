@@ -102,3 +102,24 @@ def check_export(subject_folder, out_folder) -> dict:
         out["replay_error_m"][motion.name] = replay_error_m(folder / "model.osim", motion, table,
                                                             landmarks=landmarks, rows=rows)
     return out
+
+
+def assert_export_passes(subject_folder, out_folder, *, ik_bound_m: float) -> dict:
+    """check_export's findings against docs/opensim.md's promises: the model's mass is the sum of
+    the parameter file's bodies (each bone and wobbling mass a body), inverse kinematics leaves an
+    RMS marker error of at most ``ik_bound_m`` on every landing, each ExternalLoads loads the foot,
+    and replaying each simulated landing (three variants a landing) puts the landmarks within 1 mm
+    of the simulation's own. Returns the findings."""
+    import pytest
+
+    from model.files import read_parameter_file
+
+    params = read_parameter_file(Path(subject_folder) / "model" / "parameters.yaml")
+    found = check_export(subject_folder, out_folder)
+    assert found["mass_kg"] == pytest.approx(sum(b.mass_kg for b in params.plan.bodies.values()), rel=1e-9)
+    assert found["bodies"] == len(params.plan.bodies)
+    assert found["ik_rms_m"] and all(rms <= ik_bound_m for rms in found["ik_rms_m"].values()), found["ik_rms_m"]
+    assert all(bodies == ["foot"] for bodies in found["loads_on"].values()), found["loads_on"]
+    assert len(found["replay_error_m"]) == 3 * len(found["ik_rms_m"])
+    assert all(error <= 1e-3 for error in found["replay_error_m"].values()), found["replay_error_m"]
+    return found
