@@ -105,3 +105,23 @@ def test_the_workflow_plans_one_job_per_case_and_arm(tmp_path):
     listed = jobs(subset="quick", ranges=("development",))
     assert ("dev-gnull-r01", "method") in listed        # a generator null is planned like any case
     assert counts["arm"] == len(listed) and counts["base"] == len({case for case, _ in listed})
+
+
+def test_a_range_added_to_a_scored_folder_plans_its_jobs(tmp_path):
+    # a folder already scored (results.json present) and a range added: the benchmark's command plans
+    # the new range's jobs instead of finding the score up to date (a dry run: nothing runs)
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    root = Path(__file__).resolve().parents[1]
+    (tmp_path / "results.json").write_text("{}")
+    result = subprocess.run([sys.executable, "-m", "benchmarks.diagnosis", "--subset", "quick", "--ranges",
+                             "development,final", "--out", str(tmp_path), "--cores", "1", "--dry-run"],
+                            cwd=root, capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr[-2000:]
+    counts = {line.split()[0]: int(line.split()[1]) for line in result.stdout.splitlines()
+              if len(line.split()) == 2 and line.split()[1].isdigit()}
+    listed = jobs(subset="quick", ranges=("development", "final"))
+    assert any(case.startswith("fin-") for case, _ in listed)
+    assert counts["arm"] == len(listed)

@@ -55,13 +55,17 @@ def main(argv=None) -> int:
                "--config", f"out={args.out}", f"subset={subset or ''}", f"ranges={ranges}",
                f"recalibrate={int(args.recalibrate)}"]
     command += ["--profile", args.profile] if args.profile else ["--cores", args.cores]
+    # the score is made here, below; --forcerun score puts every record it needs in the plan, so a
+    # wider subset or another range run into a folder already scored runs its new jobs (without it
+    # Snakemake finds results.json present and plans nothing)
+    command += ["--forcerun", "score", "--until", "arm"]
     if args.dry_run:
         return subprocess.call(command + ["-n", "--quiet", "rules"], cwd=ROOT)
     Path(args.out).mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     with open(Path(args.out) / "snakemake.log", "w") as log:
-        process = subprocess.Popen(command + ["--until", "arm"], cwd=ROOT, stdout=subprocess.PIPE,
-                                   stderr=subprocess.STDOUT, text=True, bufsize=1)
+        process = subprocess.Popen(command, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                   bufsize=1)
         for line in process.stdout:
             log.write(line)
             match = PROGRESS.search(line)
