@@ -20,8 +20,9 @@ from pipeline.kinematics import project_landmarks, resolve_landmarks, sagittal_f
 from pipeline.signal import finite_runs
 from pipeline.synthetic.lab import LabFrame, SagittalTrial, prepend_flight
 from pipeline.synthetic.plate import (Amplifier, PlateAcquisition, PlateNoise, acquire_plate, bridge_plate,
-                                      calibrated_plate, plate_loads)
+                                      calibrated_plate)
 from pipeline.synthetic.realism import LabSetup, MarkerRealism, lab_recording, options_from
+from pipeline.writers.c3d import plate_loads
 from tests.support import lab_trial
 
 FRAME = LabFrame(yaw_rad=np.radians(97.0), origin_m=(1.2, 0.6, 0.0))
@@ -122,7 +123,7 @@ def still_plate(duration_s, *, rate_hz=1200.0, load_n=0.0):
 
 
 def channels(plates, spec):
-    return plate_loads(plates.plates[0], spec=spec)
+    return plate_loads(plates.plates[0], calibration=spec.calibration)
 
 
 def test_plate_noise_has_the_configured_sd_and_quantisation_adds_a_step_squared_over_12():

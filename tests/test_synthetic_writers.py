@@ -24,8 +24,9 @@ from pipeline.adapters.lab_files import write_c3d, write_qtm_trial
 from pipeline.errors import InputError
 from pipeline.readers import read
 from pipeline.synthetic.lab import LabFrame
-from pipeline.synthetic.plate import PlateAcquisition, bridge_plate, calibrated_plate, plate_loads
+from pipeline.synthetic.plate import PlateAcquisition, bridge_plate, calibrated_plate
 from pipeline.synthetic.realism import LabSetup, lab_recording
+from pipeline.writers.c3d import plate_loads
 from tests.support import lab_trial
 
 F32 = 2.0 ** -24            # half an ulp, relative
@@ -105,7 +106,7 @@ def test_c3d_quantised_plate_and_markers_come_back(tmp_path, plate_type):
     assert back.forces.vertical_axis == 2
     ours, theirs = rec.forces.plates[0], back.forces.plates[0]
     # integer counts are stored exactly: only a few double roundings remain
-    loads = plate_loads(ours, spec=spec)
+    loads = plate_loads(ours, calibration=spec.calibration)
     e = 16 * EPS * np.max(np.abs(loads), axis=0) * np.ones_like(loads)
     assert_plates_within(ours, theirs, derived_bounds(loads, e, spec))
 
@@ -115,7 +116,7 @@ def test_c3d_unquantised_plate_within_float32(tmp_path, plate_type):
     rec, spec = recording(plate_type, quantise=False)
     back = read(write_c3d(tmp_path / "land.c3d", rec, plates=[spec], plate_type=plate_type))
     ours = rec.forces.plates[0]
-    loads = plate_loads(ours, spec=spec)
+    loads = plate_loads(ours, calibration=spec.calibration)
     e = stored_load_bounds(loads, spec, plate_type) + 16 * EPS * np.max(np.abs(loads), axis=0)
     assert_plates_within(ours, back.forces.plates[0], derived_bounds(loads, e, spec))
 

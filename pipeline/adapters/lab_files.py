@@ -1,6 +1,6 @@
 """Write Recordings in lab formats (C3D, Qualisys TSV), atomically.
 
-The encoders are pure (pipeline/synthetic/c3d.py, qtm.py); this adapter only
+The encoders are pure (pipeline/writers/c3d.py, qualisys.py); this adapter only
 puts their output on disk through :mod:`pipeline.adapters.files`, so a failure
 leaves no half-written recording and the same Recording gives the same bytes.
 """
@@ -11,21 +11,26 @@ from pathlib import Path
 from pipeline.adapters import files
 from pipeline.errors import InputError
 from pipeline.recording import Recording
-from pipeline.synthetic import c3d as c3d_layout
-from pipeline.synthetic import qtm
+from pipeline.writers import c3d as c3d_layout
+from pipeline.writers import qualisys as qtm
 
 
-def write_c3d(path, recording: Recording, /, *, plates=(), plate_type=2, point_residual_mm=0.5) -> Path:
-    """``recording`` as a C3D file (see pipeline/synthetic/c3d.py for the layout).
+def write_c3d(path, recording: Recording, /, *, plates=(), plate_type=2, point_residual_mm=0.5,
+              software="pipeline.synthetic") -> Path:
+    """``recording`` as a C3D file (see pipeline/writers/c3d.py for the layout).
 
-    plates: one :class:`pipeline.synthetic.plate.PlateSpec` per force plate of
-    the recording; plate_type 2 (N, N mm channels) or 4 (volts + CAL_MATRIX).
+    plates: per force plate of the recording, its
+    :class:`pipeline.writers.c3d.PlateCalibration`, or an object with a
+    ``calibration`` giving one (the generator's ``PlateSpec``); plate_type 2
+    (N, N mm channels) or 4 (volts + CAL_MATRIX); software: the program named
+    in the file (the generator, the only producer of recordings today).
     """
     path = Path(path)
     if path.suffix.lower() != ".c3d":
         raise InputError(path, "path", "a file name ending .c3d", path.name)
-    content = c3d_layout.c3d_object(recording, plates=plates, plate_type=plate_type,
-                                    point_residual_mm=point_residual_mm)
+    calibrations = [getattr(plate, "calibration", plate) for plate in plates]
+    content = c3d_layout.c3d_object(recording, plates=calibrations, plate_type=plate_type,
+                                    point_residual_mm=point_residual_mm, software=software)
     with files.atomic_path(path, suffix=".tmp.c3d") as tmp:
         content.write(str(tmp))
     return path

@@ -3,8 +3,8 @@
 - :mod:`pipeline.synthetic.lab`      model frame -> lab frame, clock, markers (noise, gaps), flight, standing
 - :mod:`pipeline.synthetic.plate`    force-plate hardware and acquisition (amplifier, noise, drift, ADC)
 - :mod:`pipeline.synthetic.realism`  the whole layer in one call (:func:`lab_recording`)
-- :mod:`pipeline.synthetic.c3d`, :mod:`pipeline.synthetic.qtm`  Recording -> C3D / QTM TSV (pure)
 
-Files are written by :mod:`pipeline.adapters.lab_files`. Defaults and sources:
+Files are encoded by :mod:`pipeline.writers.c3d` and :mod:`pipeline.writers.qualisys`
+and written by :mod:`pipeline.adapters.lab_files`. Defaults and sources:
 docs/synthetic.md.
 """

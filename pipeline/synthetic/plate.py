@@ -30,10 +30,8 @@ from scipy.signal import butter, cont2discrete, freqs, lfilter, lfilter_zi
 from pipeline.errors import InputError
 from pipeline.readers.plates import (COP_MIN_FORCE_N, lab_vertical_axis, plate_from_transducer,
                                      plate_rotation)
-from pipeline.recording import ForcePlate, ForcePlates
-
-LOADS = ("Fx", "Fy", "Fz", "Mx", "My", "Mz")          # channel order of C3D TYPE 2/4
-MM_PER_M = 1000.0
+from pipeline.recording import ForcePlates
+from pipeline.writers.c3d import LOADS, MM_PER_M, PlateCalibration, transducer_loads
 
 
 def _float32_exact(values, scale=1.0):
@@ -112,6 +110,13 @@ class PlateSpec:
         """ADC step [V]: the full range 2 * adc_range_v over 2**adc_bits counts."""
         return 2.0 * self.adc_range_v / 2.0 ** self.adc_bits
 
+    @property
+    def calibration(self) -> PlateCalibration:
+        """What a C3D file holds of this plate (the C3D writer's input)."""
+        return PlateCalibration(corners_m=self.corners_m, origin_m=self.origin_m,
+                                load_per_volt=self.load_per_volt, volts_per_count=self.volts_per_count,
+                                adc_bits=self.adc_bits)
+
 
 def plate_corners(centre_m, /, *, length_m, width_m, x_axis=(1.0, 0.0, 0.0), up=(0.0, 0.0, 1.0)):
     """(4, 3) [m] corners of a rectangular plate flush with the floor.
@@ -179,23 +184,6 @@ def bridge_plate(*, centre_m, x_axis=(1.0, 0.0, 0.0), name="plate1") -> PlateSpe
                      origin_m=np.array([-0.00094, -0.000917, -0.059428]),
                      load_per_volt=GAIT_C3D_CROSS_TALK * gains[:, None], name=name,
                      manufacturer="AMTI", model="")
-
-
-def transducer_loads(force_n, moment_nm, /, *, reference_m, spec: PlateSpec) -> np.ndarray:
-    """(n, 6) loads on the plate [N, N m]: force, then moment about the
-    transducer origin, both in the plate frame (the C3D TYPE-2 channels).
-
-    force_n (n, 3) [N] and moment_nm (n, 3) [N m] are the force on the
-    subject and its moment about ``reference_m`` ((3,) or (n, 3) [m]), lab
-    frame. The inverse of :func:`pipeline.readers.plates.plate_from_transducer`.
-    """
-    F = -np.asarray(force_n, float)                    # the subject pushes the plate
-    M = -np.asarray(moment_nm, float)
-    R = spec.rotation
-    transducer = spec.centre_m - R @ spec.origin_m
-    # moment transfer M_A = M_B + (B - A) x F from the reference to the transducer
-    m_transducer = M + np.cross(np.asarray(reference_m, float) - transducer, F)
-    return np.column_stack([F @ R, m_transducer @ R])
 
 
 def wrench_at_cop(force_n, cop_m, free_moment_nm, /, *, up) -> tuple[np.ndarray, np.ndarray]:
@@ -378,7 +366,8 @@ def acquire_plate(time_s, force_n, cop_m, /, *, spec: PlateSpec, rng: np.random.
     R = spec.rotation
     up = -R[:, 2]                                      # the plate's z points into the floor
     moment, reference = wrench_at_cop(force, cop_m, free_moment_nm, up=up)
-    loads = transducer_loads(force, moment, reference_m=reference, spec=spec)
+    loads = transducer_loads(force, moment, reference_m=reference, corners_m=spec.corners_m,
+                             origin_m=spec.origin_m)
     step = sampling_step(time_s, rate_hz=acquisition.rate_hz, field="plate")
     if acquisition.amplifier is not None:
         loads = amplify(loads, rate_hz=acquisition.rate_hz * step, amplifier=acquisition.amplifier)
@@ -397,15 +386,3 @@ def acquire_plate(time_s, force_n, cop_m, /, *, spec: PlateSpec, rng: np.random.
                                      origin_m=spec.origin_m, convention="on_plate",
                                      cop_min_force_n=cop_min_force_n)
     return ForcePlates(time_s=t, plates=(plate,), vertical_axis=lab_vertical_axis(R))
-
-
-def plate_loads(plate: ForcePlate, /, *, spec: PlateSpec) -> np.ndarray:
-    """(n, 6) transducer loads [N, N m] of a Recording's plate (for writers)."""
-    if plate.moment_reference_m is None:
-        raise InputError(None, f"{plate.name} moment_reference_m",
-                         "the point the moments are about (to move them to the transducer)")
-    if plate.corners_m is None or not np.allclose(plate.corners_m, spec.corners_m, atol=1e-9):
-        raise InputError(None, f"{plate.name} corners_m", f"the corners of plate spec {spec.name!r}",
-                         None if plate.corners_m is None else np.round(plate.corners_m, 4).tolist())
-    return transducer_loads(plate.force_n, plate.moment_nm, reference_m=plate.moment_reference_m,
-                            spec=spec)

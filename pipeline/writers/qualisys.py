@@ -1,4 +1,4 @@
-"""Qualisys QTM TSV exports of a Recording (pure: Recording in, bytes out).
+"""Qualisys QTM TSV exports (pure: markers or one force plate in, bytes out; the adapter writes them).
 
 The layout is the one pipeline/readers/qualisys.py accepts and docs/formats.md
 describes: ``KEY<tab>value`` header lines, a column row, tab-separated rows,
@@ -27,9 +27,9 @@ FRAMES = {"lab": "Force data in global (lab) coordinates",
 
 def _check_stamp(time_stamp: str) -> str:
     """The recording date QTM prints, e.g. "2006-05-04, 10:00:00"; taken from
-    the caller (a spec), never from the clock, so reruns give the same bytes."""
+    the caller, never from the clock, so reruns give the same bytes."""
     if not isinstance(time_stamp, str) or not TIME_STAMP.fullmatch(time_stamp):
-        raise InputError(None, "time_stamp", '"YYYY-MM-DD, HH:MM:SS" (a fixed date from the spec)',
+        raise InputError(None, "time_stamp", '"YYYY-MM-DD, HH:MM:SS" (a fixed date, not the clock)',
                          repr(time_stamp))
     return time_stamp
 
