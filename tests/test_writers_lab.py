@@ -20,6 +20,9 @@ rounded. Tolerances:
 """
 from __future__ import annotations
 
+import ast
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -29,6 +32,7 @@ from pipeline.readers.plates import plate_rotation
 from pipeline.recording import ForcePlate, ForcePlates, Markers, Provenance, Recording
 from pipeline.writers import c3d, qualisys
 
+REPO = Path(__file__).resolve().parents[1]
 F32 = 2.0 ** -24
 STAMP = "2006-05-04, 10:00:00"
 # plate x = lab +y, plate z = lab -z (down); surface centre (1.0, 0.5, 0) m
@@ -136,3 +140,29 @@ def test_plate_calibration_matrix_is_exact_in_float32():
     for value in (cal.corners_m * 1000.0, cal.origin_m * 1000.0, cal.load_per_volt * rows):
         assert np.array_equal(np.float32(value), value)
     assert plate_rotation(CORNERS_M)[:, 2] @ [0, 0, 1] == -1.0          # z into the floor
+
+
+def imported_modules(path):
+    """Every module a file imports, at any depth (a function's late import too)."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            found |= {alias.name for alias in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module:
+            found |= {node.module} | {f"{node.module}.{alias.name}" for alias in node.names}
+    return found
+
+
+def test_writers_know_nothing_of_the_generator_and_nothing_imports_it_from_below():
+    """Static check of the layering: the writers import only the shared data
+    classes, errors and the readers' format constants; outside the generator
+    itself no module of pipeline/ imports pipeline.synthetic."""
+    allowed = ("pipeline.errors", "pipeline.recording", "pipeline.readers", "pipeline.writers")
+    for path in (REPO / "pipeline" / "writers").glob("*.py"):
+        ours = {m for m in imported_modules(path) if m == "pipeline" or m.startswith("pipeline.")}
+        assert all(m.startswith(allowed) for m in ours), (path.name, sorted(ours))
+    for path in (REPO / "pipeline").rglob("*.py"):
+        if "synthetic" in path.relative_to(REPO / "pipeline").parts:
+            continue
+        upward = {m for m in imported_modules(path) if m.startswith("pipeline.synthetic")}
+        assert not upward, (str(path.relative_to(REPO)), sorted(upward))
