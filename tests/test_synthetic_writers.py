@@ -98,7 +98,7 @@ def assert_plates_within(ours, theirs, bounds):
 @pytest.mark.parametrize("plate_type", [2, 4])
 def test_c3d_quantised_plate_and_markers_come_back(tmp_path, plate_type):
     rec, spec = recording(plate_type)
-    path = write_c3d(tmp_path / "land.c3d", rec, plates=[spec], plate_type=plate_type)
+    path = write_c3d(tmp_path / "land.c3d", rec, plates=[spec.calibration], plate_type=plate_type)
     back = read(path)
     assert_markers_equal(rec.markers, back.markers, tolerance_m=lambda x: F32 * np.abs(x) + 4 * EPS * np.abs(x))
     assert back.markers.vertical_axis == 2
@@ -114,7 +114,7 @@ def test_c3d_quantised_plate_and_markers_come_back(tmp_path, plate_type):
 @pytest.mark.parametrize("plate_type", [2, 4])
 def test_c3d_unquantised_plate_within_float32(tmp_path, plate_type):
     rec, spec = recording(plate_type, quantise=False)
-    back = read(write_c3d(tmp_path / "land.c3d", rec, plates=[spec], plate_type=plate_type))
+    back = read(write_c3d(tmp_path / "land.c3d", rec, plates=[spec.calibration], plate_type=plate_type))
     ours = rec.forces.plates[0]
     loads = plate_loads(ours, calibration=spec.calibration)
     e = stored_load_bounds(loads, spec, plate_type) + 16 * EPS * np.max(np.abs(loads), axis=0)
@@ -128,7 +128,7 @@ def test_c3d_plates_agree_with_ezc3d_plate_maths(tmp_path, plate_type):
     Both work in double precision from identical stored numbers."""
     import ezc3d
     rec, spec = recording(plate_type)
-    path = write_c3d(tmp_path / "land.c3d", rec, plates=[spec], plate_type=plate_type)
+    path = write_c3d(tmp_path / "land.c3d", rec, plates=[spec.calibration], plate_type=plate_type)
     platform = ezc3d.c3d(str(path), extract_forceplat_data=True)["data"]["platform"][0]
     ours = read(path).forces.plates[0]
     scale = np.max(np.abs(ours.force_n))
@@ -170,7 +170,7 @@ def test_writers_give_identical_bytes_on_rerun(tmp_path):
     assert np.array_equal(rec.markers.positions_m, again.markers.positions_m, equal_nan=True)
     digests = []
     for run in ("a", "b"):
-        c3d = write_c3d(tmp_path / run / "t.c3d", again if run == "b" else rec, plates=[spec], plate_type=4)
+        c3d = write_c3d(tmp_path / run / "t.c3d", again if run == "b" else rec, plates=[spec.calibration], plate_type=4)
         qtm = write_qtm_trial(tmp_path / run / "t.tsv", rec, time_stamp=STAMP)
         digests.append([hashlib.sha256(p.read_bytes()).hexdigest() for p in (c3d, *qtm)])
     assert digests[0] == digests[1]
@@ -181,7 +181,7 @@ def test_c3d_layout_follows_the_standard(tmp_path):
     """The parameters a C3D reader relies on, as BTK's real files lay them out."""
     import ezc3d
     rec, spec = recording(4)
-    params = ezc3d.c3d(str(write_c3d(tmp_path / "t.c3d", rec, plates=[spec], plate_type=4)))["parameters"]
+    params = ezc3d.c3d(str(write_c3d(tmp_path / "t.c3d", rec, plates=[spec.calibration], plate_type=4)))["parameters"]
     fp, analog = params["FORCE_PLATFORM"], params["ANALOG"]
     assert params["POINT"]["UNITS"]["value"] == ["mm"] and params["POINT"]["SCALE"]["value"][0] < 0
     assert params["POINT"]["RATE"]["value"][0] == 240.0 and analog["RATE"]["value"][0] == 1200.0
@@ -198,12 +198,12 @@ def test_c3d_layout_follows_the_standard(tmp_path):
 
 
 @pytest.mark.parametrize("call, field", [
-    (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[s], plate_type=3), "plate_type"),
+    (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[s.calibration], plate_type=3), "plate_type"),
     (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[], plate_type=2), "plates"),
-    (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[replace(s, corners_m=s.corners_m + 0.1)]),
+    (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[replace(s.calibration, corners_m=s.corners_m + 0.1)]),
      "plate1 corners_m"),
-    (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[s], point_residual_mm=-1), "point_residual_mm"),
-    (lambda p, r, s: write_c3d(p / "t.trc", r, plates=[s]), "path"),
+    (lambda p, r, s: write_c3d(p / "t.c3d", r, plates=[s.calibration], point_residual_mm=-1), "point_residual_mm"),
+    (lambda p, r, s: write_c3d(p / "t.trc", r, plates=[s.calibration]), "path"),
     (lambda p, r, s: write_qtm_trial(p / "t.tsv", r, time_stamp="today"), "time_stamp"),
     (lambda p, r, s: write_qtm_trial(p / "t.tsv", r, time_stamp=STAMP, force_frame="world"), "force_frame"),
 ])
@@ -223,6 +223,6 @@ def test_c3d_keeps_a_clock_that_starts_after_frame_zero(tmp_path):
     shift_s = 12 / 240.0
     markers = replace(rec.markers, time_s=rec.markers.time_s + shift_s)
     forces = replace(rec.forces, time_s=rec.forces.time_s + shift_s)
-    back = read(write_c3d(tmp_path / "t.c3d", replace(rec, markers=markers, forces=forces), plates=[spec]))
+    back = read(write_c3d(tmp_path / "t.c3d", replace(rec, markers=markers, forces=forces), plates=[spec.calibration]))
     assert np.allclose(back.markers.time_s, markers.time_s, rtol=0, atol=1e-12)
     assert np.allclose(back.forces.time_s, forces.time_s, rtol=0, atol=1e-12)

@@ -16,20 +16,17 @@ from pipeline.writers import qualisys as qtm
 
 
 def write_c3d(path, recording: Recording, /, *, plates=(), plate_type=2, point_residual_mm=0.5,
-              software="pipeline.synthetic") -> Path:
+              software="pipeline.writers") -> Path:
     """``recording`` as a C3D file (see pipeline/writers/c3d.py for the layout).
 
-    plates: per force plate of the recording, its
-    :class:`pipeline.writers.c3d.PlateCalibration`, or an object with a
-    ``calibration`` giving one (the generator's ``PlateSpec``); plate_type 2
-    (N, N mm channels) or 4 (volts + CAL_MATRIX); software: the program named
-    in the file (the generator, the only producer of recordings today).
+    plates: one :class:`pipeline.writers.c3d.PlateCalibration` per force plate
+    of the recording; plate_type 2 (N, N mm channels) or 4 (volts +
+    CAL_MATRIX); software: the program named in MANUFACTURER:SOFTWARE.
     """
     path = Path(path)
     if path.suffix.lower() != ".c3d":
         raise InputError(path, "path", "a file name ending .c3d", path.name)
-    calibrations = [getattr(plate, "calibration", plate) for plate in plates]
-    content = c3d_layout.c3d_object(recording, plates=calibrations, plate_type=plate_type,
+    content = c3d_layout.c3d_object(recording, plates=plates, plate_type=plate_type,
                                     point_residual_mm=point_residual_mm, software=software)
     with files.atomic_path(path, suffix=".tmp.c3d") as tmp:
         content.write(str(tmp))

@@ -241,7 +241,8 @@ def build_subject(spec: dict, /, *, base: dict) -> SyntheticSubject:
         lab = lab_recording(made.trial, setup=setup, rng=realism)
         fmt = landing.get("format", "c3d")
         file = f"{trial}.{'c3d' if fmt == 'c3d' else 'tsv'}"
-        options = ({"plates": [plate], "plate_type": landing.get("plate_type", 2)} if fmt == "c3d"
+        options = ({"plates": [plate.calibration], "plate_type": landing.get("plate_type", 2),
+                    "software": "pipeline.synthetic"} if fmt == "c3d"
                    else {"plates": [plate], "time_stamp": stamp})
         recordings.append(RecordingFile(file, lab.recording, fmt, options))
         forces = file if fmt == "c3d" else f"{trial}_f_1.tsv"
