@@ -125,3 +125,14 @@ def test_a_range_added_to_a_scored_folder_plans_its_jobs(tmp_path):
     listed = jobs(subset="quick", ranges=("development", "final"))
     assert any(case.startswith("fin-") for case, _ in listed)
     assert counts["arm"] == len(listed)
+
+
+def test_every_case_landing_is_a_touchdown_its_a_priori_model_can_start_from():
+    # fin-sweep-viscera-z1-r1 once drew a first landing whose recorded angles put the a-priori model's
+    # metatarsal heads 2 mm under the ground when the heel touches, and its base fit stopped there
+    from benchmarks.diagnosis.run import _spec, build
+    from model.packed import pack
+
+    case = build(_spec("fin-sweep-viscera-z1-r1"))
+    for trial in case.trials:
+        pack(case.model.with_initial(trial.initial))        # raises ParameterError if it cannot start

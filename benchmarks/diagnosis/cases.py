@@ -150,6 +150,28 @@ def _touchdown(rng, nominal) -> dict:
     return initial
 
 
+def _startable_touchdown(rng, nominal, truth_params, model, bias, *, attempts: int = 20) -> dict:
+    """A touchdown state (``_touchdown``) that the truth and the a-priori ``model`` can both start
+    from as recorded (the angles with their measurement ``bias``): heel first, no other contact point
+    below the ground. A drawn state either refuses (the foot near flat puts the metatarsal heads under
+    the ground for one body plan) is drawn again; a case where every state drawn so far is accepted
+    keeps its draws."""
+    from model.errors import ParameterError
+    from model.packed import pack
+
+    for _ in range(attempts):
+        initial = _touchdown(rng, nominal)
+        seen = copy.deepcopy(initial)
+        seen["angles_deg"] = {s: v + bias.get(s, 0.0) for s, v in initial["angles_deg"].items()}
+        try:
+            pack(truth_params.with_initial(initial))
+            pack(model.with_initial(seen))
+        except ParameterError:
+            continue
+        return initial
+    raise RuntimeError(f"no startable touchdown state in {attempts} draws around {nominal['angles_deg']}")
+
+
 def _record(time_fine, grf_fine, *, rng, cutoff_hz, noise_n):
     """The plate's record: amplifier (causal 2nd-order Butterworth, None: none), sampling at the
     plate rate with the touchdown between samples, white noise [N] SD noise_n."""
@@ -206,7 +228,7 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
     model = parse_parameters(nominal)
     out, flight = [], []
     for k in range(trials):
-        initial = _touchdown(rng, nominal["initial"])
+        initial = _startable_touchdown(rng, nominal["initial"], truth_params, model, nuisance["angle_bias_deg"])
         result = simulate(truth_params.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ)
         table = result.table
         time, grf = _record(table["time_from_touchdown_s"].to_numpy(), table["grf_y_n"].to_numpy(), rng=rng,
