@@ -12,6 +12,10 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed-$(shell cat pyproject.toml constraints.txt | cksum | cut -d' ' -f1)
 LATEST := .venv-latest
+# two pytest workers: the suite's workflow runs leave one pytest process's second core idle
+# (tests/conftest.py keeps each costly fixture on one worker); PYTEST_WORKERS=0 runs in one process
+PYTEST_WORKERS ?= 2
+PYTEST := -m pytest -n $(PYTEST_WORKERS)
 
 .PHONY: demo test test-latest install clean-processed lint check-results
 
@@ -30,7 +34,7 @@ demo: $(STAMP)
 	@echo "Outputs are under processed/, reports under reports/ (see docs/data.md for what each file holds)."
 
 test: $(STAMP)
-	$(BIN)/python -m pytest
+	$(BIN)/python $(PYTEST)
 
 # A fresh venv each time, so "latest" means the newest release today, not the day it was made.
 test-latest:
@@ -40,7 +44,7 @@ test-latest:
 	$(LATEST)/bin/python -m pip install --quiet --upgrade pip
 	$(LATEST)/bin/python -m pip install --quiet --upgrade --upgrade-strategy eager -e '.[test]'
 	$(LATEST)/bin/python -m pip freeze --exclude-editable
-	$(LATEST)/bin/python -m pytest
+	$(LATEST)/bin/python $(PYTEST)
 
 # The committed benchmark results regenerate identically (in the reference environment, constraints.txt):
 # a benchmark writes into benchmarks/out/ (ignored), the committed file only with --write.
