@@ -109,6 +109,20 @@ subsets:
     oracle_nulls: 4
     out_of_library: [forefoot_fat_pad_large, hamstring_mass_large]
     pairs: 0
+  nulls:                        # the session subset's sweep with the full suite's nulls, out-of-library
+    # cases and pairs (30 model-made + 20 generator-made nulls a range: the false-positive rate on 50
+    # scored nulls, one-sided 95 % bound 5.8 % at none): what fits in about 1.5 h on 2 idle cores
+    extensions:
+      viscera: [1.0, 4.0, 14.0]
+      heel_pad_bottoming: [1.0e+8, 1.0e+9, 1.0e+10]
+      heel_pad_hysteresis: [0.05, 0.2, 0.8]
+      torque_onset: [0.005, 0.02, 0.08]
+      arm_mass: [0.5, 2.0, 8.4]
+      cubic_coupling: [0.1, 1.0, 10.0]
+      plate_dynamics: [1.061e-4, 2.894e-4, 7.958e-4]
+    seeds_per_size: 1
+    calibration_nulls: 0
+    oracle_nulls: 4
   calibration:                  # the calibration nulls alone, for python -m benchmarks.diagnosis --subset calibration
     extensions: {}              # --recalibrate (then python -m benchmarks.diagnosis.calibrate DIR --write)
     seeds_per_size: 1
