@@ -123,6 +123,11 @@ subsets:
     seeds_per_size: 1
     calibration_nulls: 0
     oracle_nulls: 4
+  sweep:                        # the full suite but for the oracle's null distribution: 19 calibration
+    # nulls per extension instead of 30, the fewest for which their largest gain is the exact 95 %
+    # order statistic (a new null exceeds it with probability 1/20); what fits in about 2 h on 2 idle
+    # cores beside the nulls subset
+    oracle_nulls: 19
   calibration:                  # the calibration nulls alone, for python -m benchmarks.diagnosis --subset calibration
     extensions: {}              # --recalibrate (then python -m benchmarks.diagnosis.calibrate DIR --write)
     seeds_per_size: 1
