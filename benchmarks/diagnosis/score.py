@@ -504,6 +504,7 @@ def power_figure(result: dict, path) -> None:
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
+    import matplotlib.ticker
 
     names = sorted(set(result["detection_power"]) | set(result["final"]["detection_power"]))
     columns = max(1, min(4, len(names)))
@@ -530,16 +531,21 @@ def power_figure(result: dict, path) -> None:
         unit = (result["detection_power"].get(name) or result["final"]["detection_power"][name])[0]["unit"]
         shown = {"s": "ms", "1": "dimensionless", "N/m^2": "N/m²"}.get(unit, unit)
         ax.set_xscale("log")
+        # the tested sizes as the ticks: log axes' minor labels overlap over a decade or less
+        sizes = sorted({line_x for line in ax.get_lines() for line_x in line.get_xdata()})
+        ax.set_xticks(sizes, [f"{v:g}" for v in sizes])
+        ax.xaxis.set_minor_formatter(matplotlib.ticker.NullFormatter())
         ax.set_ylim(-5, 105)
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(f"size [{shown}]", fontsize=8)
         ax.set_ylabel("share of cases [%]", fontsize=8)
         ax.tick_params(labelsize=7)
         ax.grid(alpha=0.3)
-    axes.flat[0].legend(fontsize=6, loc="upper left")
+    handles, labels = axes.flat[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=3)  # below the panels, covering none
     fig.suptitle("Diagnosis benchmark: detection power against effect size\n(95 % Clopper-Pearson intervals; "
                  "dashed: detectable with the truth handed over)", fontsize=8)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.09, 1, 1))
     fig.savefig(path, dpi=110, metadata={"Software": None})
     plt.close(fig)
 
