@@ -2,6 +2,8 @@
 feature correlation, noise estimates, the score test's algebra, signature match, the decision."""
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -99,44 +101,81 @@ def test_trial_spread_of_identical_trials_is_their_noise():
     assert trial_spread(trials, end_s=0.2) == pytest.approx(1.0, rel=0.05)
 
 
-def _candidate(names, reduction, after, bic):
-    return {"names": names, "reduction": reduction, "structure_after": after, "bic": {"bic": bic}}
+def _candidate(names, reduction, after, chi2, k=2):
+    return {"names": names, "reduction": reduction, "structure_after": after, "bic": {"chi2": chi2}, "k_added": k}
 
 
-BASE = {"structure": 1.0, "bic": {"bic": 100.0}}
-LIMITS = {"reduction_threshold": 0.3, "structure_threshold": 2.0}
+def _base(structure, *, residual=None):
+    """A base record: its training chi2 100 over 241 samples, a held-out residual (white by default:
+    n_eff = n)."""
+    residual = np.random.default_rng(3).normal(0, 1, 241) if residual is None else residual
+    return {"structure": structure, "bic": {"chi2": 100.0, "n": 241}, "series": {"drop02": {"residual_n": residual}}}
+
+
+BASE = _base(1.0)
+LIMITS = {"reduction_threshold": 0.3, "structure_threshold": 2.0, "whiteness_p": 1e-9}
 
 
 def test_decision_nothing_missing_on_a_null():
     singles = [_candidate(["viscera"], 0.05, 0.95, 90.0), _candidate(["arm_mass"], -0.1, 1.1, 80.0)]
-    out = decision.decide(BASE, singles, None, whiteness_p=1e-9, **LIMITS)
+    out = decision.decide(BASE, singles, None, **LIMITS)
     assert out["verdict"] == "nothing_missing" and out["chosen"] is None
 
 
-def test_decision_extension_found_needs_reduction_and_bic():
-    base = {"structure": 4.0, "bic": {"bic": 100.0}}
+def test_decision_extension_found_needs_reduction_and_the_information_criterion():
+    base = _base(4.0)
     good = _candidate(["heel_pad_bottoming"], 0.6, 1.6, 50.0)
-    assert decision.decide(base, [good], None, whiteness_p=1e-9, **LIMITS)["chosen"] is good
-    worse_bic = _candidate(["heel_pad_bottoming"], 0.6, 1.6, 150.0)
-    assert decision.decide(base, [worse_bic], None, whiteness_p=1e-9, **LIMITS)["verdict"] == "unexplained"
+    assert decision.decide(base, [good], None, **LIMITS)["chosen"] is good
+    worse_training = _candidate(["heel_pad_bottoming"], 0.6, 1.6, 150.0)
+    assert decision.decide(base, [worse_training], None, **LIMITS)["verdict"] == "unexplained"
 
 
-def test_decision_unexplained_when_the_best_leaves_a_structured_residual():
-    base = {"structure": 5.0, "bic": {"bic": 100.0}}
+def test_the_correlation_time_of_an_ar1_series_is_its_closed_form():
+    """AR(1) x_t = phi x_(t-1) + e_t: rho_k = phi^k, tau = 1 + 2 sum phi^k = (1 + phi) / (1 - phi)
+    (9 at phi = 0.8); 20 000 samples estimate it to a few per cent (the truncation at the first
+    non-positive lag drops a tail of order phi^k at k ~ 40)."""
+    rng = np.random.default_rng(11)
+    phi, e = 0.8, rng.normal(0, 1, 20000)
+    x = np.empty_like(e)
+    x[0] = e[0]
+    for t in range(1, e.size):
+        x[t] = phi * x[t - 1] + e[t]
+    assert decision.correlation_time(x) == pytest.approx((1 + phi) / (1 - phi), rel=0.12)
+    assert decision.correlation_time(rng.normal(0, 1, 20000)) == pytest.approx(1.0, abs=0.1)
+
+
+def test_a_correlated_misfit_counts_as_its_effective_samples():
+    """The same 20 % drop of the training RSS with three added parameters: against a white misfit of
+    241 samples it is evidence (241 ln 0.8 + 3 ln 241 < 0); against a smooth one (a 20 Hz oscillation
+    sampled at 1200 Hz: a correlation time of tens of samples, n_eff a handful) it is not."""
+    candidate = _candidate(["viscera"], 0.5, 1.0, 80.0, k=3)
+    white = _base(4.0)
+    smooth = _base(4.0, residual=np.sin(2 * np.pi * 20 * np.arange(241) / 1200)
+                   + 0.5 * np.sin(2 * np.pi * 7 * np.arange(241) / 1200))
+    assert decision.effective_samples(white) > 150 and decision.effective_samples(smooth) < 20
+    assert decision.delta_ic(candidate, white) < 0 < decision.delta_ic(candidate, smooth)
+    assert decision.decide(white, [candidate], None, **LIMITS)["verdict"] == "extension_found"
+    assert decision.decide(smooth, [candidate], None, **LIMITS)["verdict"] == "unexplained"
+
+
+def test_an_accepted_extension_that_leaves_structure_is_named_with_what_it_leaves():
+    base = _base(5.0)
     partial = _candidate(["arm_mass"], 0.35, 3.2, 60.0)
-    out = decision.decide(base, [partial], None, whiteness_p=1e-9, **LIMITS)
-    assert out["verdict"] == "unexplained" and out["partial"] is partial
+    out = decision.decide(base, [partial], None, **LIMITS)
+    assert out["verdict"] == "extension_found" and out["chosen"] is partial and out["remaining_structure"]
+    assert decision.decide(base, [], None, **LIMITS)["verdict"] == "unexplained"
     # ... but a white residual of that size is noise, not missing physics
-    assert decision.decide(base, [], None, whiteness_p=0.5, **LIMITS)["verdict"] == "nothing_missing"
+    assert decision.decide(base, [], None, **{**LIMITS, "whiteness_p": 0.5})["verdict"] == "nothing_missing"
 
 
 def test_decision_pair_only_when_it_beats_the_single_by_the_threshold_again():
-    base = {"structure": 5.0, "bic": {"bic": 100.0}}
+    base = _base(5.0)
     singles = [_candidate(["a"], 0.4, 3.0, 80.0), _candidate(["b"], 0.2, 4.0, 90.0)]
-    pair = _candidate(["a", "b"], 0.75, 1.25, 40.0)
-    assert decision.decide(base, singles, pair, whiteness_p=1e-9, **LIMITS)["chosen"] is pair
-    small = _candidate(["a", "b"], 0.6, 2.0, 40.0)        # beats 0.4 by less than 0.3
-    assert decision.decide(base, singles, small, whiteness_p=1e-9, **LIMITS)["verdict"] == "unexplained"
+    pair = _candidate(["a", "b"], 0.75, 1.25, 40.0, k=4)
+    assert decision.decide(base, singles, pair, **LIMITS)["chosen"] is pair
+    small = _candidate(["a", "b"], 0.6, 2.0, 40.0, k=4)        # beats 0.4 by less than 0.3
+    out = decision.decide(base, singles, small, **LIMITS)
+    assert out["chosen"] is singles[0] and out["remaining_structure"]
 
 
 def test_a_flat_quiet_plate_falls_back_to_the_landing_and_never_to_zero():
@@ -152,12 +191,12 @@ def test_a_flat_quiet_plate_falls_back_to_the_landing_and_never_to_zero():
 
 
 def test_decision_with_a_threshold_per_extension():
-    base = {"structure": 4.0, "bic": {"bic": 100.0}}
+    base = _base(4.0)
     flexible = _candidate(["plate_dynamics"], 0.45, 1.8, 50.0)     # below its own, higher threshold
     specific = _candidate(["heel_pad_bottoming"], 0.35, 1.9, 60.0)
     limits = {"reduction_threshold": {"plate_dynamics": 0.5, "heel_pad_bottoming": 0.2, "pair": 0.3},
-              "structure_threshold": 2.0}
-    out = decision.decide(base, [flexible, specific], None, whiteness_p=1e-9, **limits)
+              "structure_threshold": 2.0, "whiteness_p": 1e-9}
+    out = decision.decide(base, [flexible, specific], None, **limits)
     assert out["chosen"] is specific
 
 
@@ -167,3 +206,51 @@ def test_the_mismatch_window_is_the_run_of_bins_around_the_peak():
     residual[int(0.075 * RATE_HZ)] = 0.5
     bins = window_errors(TIME, residual)["bins"]
     assert _hot_bins(bins, 0.075, +1) == pytest.approx((0.06, 0.09))
+
+
+def test_base_parameters_at_their_bounds_are_named_with_the_bound():
+    from pipeline.diagnosis.finding import bounds_sentence
+    from pipeline.diagnosis.stage import base_at_bounds
+    from pipeline.fit.problem import LINEAR, LOG, FreeParameter
+    free = [FreeParameter("heel_pad.k_n_per_m", 1e4, 1e6, scale=LOG, stage="heel_pad"),
+            FreeParameter("ankle.k_nm_per_rad", 10.0, 1000.0, scale=LOG, stage="torque"),
+            FreeParameter("ankle.offset_rad", -0.2, 0.2, scale=LINEAR, stage="torque")]
+    values = {"heel_pad.k_n_per_m": 1e6 * (1 - 1e-6), "ankle.k_nm_per_rad": 100.0, "ankle.offset_rad": -0.2}
+    found = base_at_bounds(free, values)
+    assert [(b["address"], b["bound"], b["limit"]) for b in found] == [
+        ("heel_pad.k_n_per_m", "upper", 1e6), ("ankle.offset_rad", "lower", -0.2)]
+    text = bounds_sentence(found)
+    assert "2 parameters at a bound" in text and "heel_pad.k_n_per_m at the upper bound (1e+06)" in text
+    assert bounds_sentence([]) == ""
+
+
+def test_extension_intervals_propagate_the_refit_covariance_in_closed_form():
+    """viscera on the seed model: f = sqrt(2 k1 / m) / (2 pi) and zeta = c / (m omega), so in ln
+    coordinates sd(ln f) = sd(ln k1) / 2 and var(ln zeta) = sd_c^2 + sd_k1^2 / 4 - r sd_c sd_k1; the
+    mass, an outer value the refit does not move, has no interval."""
+    import math
+    from types import SimpleNamespace
+
+    import yaml
+
+    from model import parameter_value, parse_parameters
+    from model.library import EXTENSIONS
+    from pipeline.diagnosis.candidates import Z95, free_parameters, parameter_intervals
+    seed = yaml.safe_load((Path(__file__).resolve().parents[1] / "model" / "params" / "pain_challis_2006.yaml")
+                          .read_text())
+    params = parse_parameters(EXTENSIONS["viscera"].apply(seed, mass_kg=6.0, frequency_hz=5.0, damping_ratio=0.3))
+    free = free_parameters("viscera", params)
+    k1, c = (p.address for p in free)
+    sd_k1, sd_c, r = 0.2, 0.1, 0.5
+    uncertainty = {"sd_natural": {k1: sd_k1, c: sd_c}, "correlation": {k1: {k1: 1.0, c: r}, c: {k1: r, c: 1.0}},
+                   "not_identifiable": [], "at_bound": [c]}
+    fit = SimpleNamespace(params=params, free=free, values={p.address: float(parameter_value(params, p.address))
+                                                              for p in free})
+    out = parameter_intervals("viscera", fit, uncertainty)
+    assert out["frequency_hz"]["value"] == pytest.approx(5.0, rel=1e-6) and out["frequency_hz"]["unit"] == "Hz"
+    assert math.log(out["frequency_hz"]["high"] / 5.0) == pytest.approx(Z95 * sd_k1 / 2, rel=1e-3)
+    sd_zeta = math.sqrt(sd_c ** 2 + sd_k1 ** 2 / 4 - r * sd_c * sd_k1)
+    assert math.log(0.3 / out["damping_ratio"]["low"]) == pytest.approx(Z95 * sd_zeta, rel=1e-3)
+    assert out["mass_kg"] == {"value": pytest.approx(6.0), "unit": "kg", "low": None, "high": None,
+                              "refitted": False, "identifiable": None}
+    assert out["frequency_hz"]["identifiable"] and not out["damping_ratio"]["identifiable"]   # c at its bound

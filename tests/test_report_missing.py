@@ -11,19 +11,14 @@ THRESHOLDS = {"reduction_threshold": 0.5, "structure_threshold_percent": 2.0,
               "reduction_thresholds": {"viscera": 0.30, "plate_dynamics": 1.2, "pair": 0.25}}
 
 
-BASE_BIC = 1000.0
+def _candidate(names, reduction, delta_ic, rms=1.0):
+    return {"names": names, "reduction": reduction, "delta_ic": delta_ic, "rms_percent": rms}
 
 
-def _candidate(names, reduction, delta_bic, rms=1.0):
-    return {"names": names, "reduction": reduction, "delta_bic": delta_bic, "rms_percent": rms,
-            "bic": {"bic": BASE_BIC + delta_bic}}
-
-
-def test_each_candidate_is_judged_by_its_own_threshold_and_the_bic():
+def test_each_candidate_is_judged_by_its_own_threshold_and_the_information_criterion():
     diagnosis = {"details": {"thresholds": THRESHOLDS, "ranked": [{"name": "viscera", "score": 0.4}],
-                             "bic_base": {"bic": BASE_BIC},
                              "candidates": [_candidate(["viscera"], 0.35, -10.0),        # passes both
-                                            _candidate(["viscera"], 0.35, +10.0),        # BIC worse
+                                            _candidate(["viscera"], 0.35, +10.0),        # criterion worse
                                             _candidate(["plate_dynamics"], 0.9, -10.0),  # 90 % < 120 %
                                             _candidate(["viscera", "plate_dynamics"], 0.26, -1.0),  # pair: 25 %
                                             {"slot": 2, "skipped": "not ranked high enough"}]}}
@@ -93,7 +88,7 @@ def test_a_long_address_breaks_after_a_separator_not_mid_word():
 
 def test_a_rider_mass_the_refit_did_not_fit_is_said_so():
     chosen = {"names": ["viscera"], "values": {"viscera": {"mass_kg": 13.5, "frequency_hz": 2.8, "damping_ratio": 0.04}},
-              "rms_percent": 0.7, "rms_late_percent": 0.7, "peak_percent": -0.6, "delta_bic": -5.0}
+              "rms_percent": 0.7, "rms_late_percent": 0.7, "peak_percent": -0.6, "delta_ic": -5.0}
     verdict = {"verdict": "extension_found", "chosen": chosen, "partial": None}
     mismatch = {"span_s": 0.2, "sign": 1, "peak_bw": 0.4, "start_s": 0.08, "end_s": 0.09, "held_out_rms_percent": 1.0,
                 "frequency_hz": None, "feature": None}
@@ -101,3 +96,16 @@ def test_a_rider_mass_the_refit_did_not_fit_is_said_so():
     text = finding(verdict, mismatch, base, thresholds=THRESHOLDS)
     assert "13.5 kg (the score test's estimate, not refitted)" in text
     assert "2.8 Hz," in text and "not refitted" not in text.split("13.5 kg")[0]
+
+
+def test_the_finding_parameters_with_interval_and_what_was_not_refitted():
+    from pipeline.report.missing import parameter_rows
+    rows = parameter_rows({"viscera": {
+        "mass_kg": {"value": 6.0, "unit": "kg", "low": None, "high": None, "refitted": False, "identifiable": None},
+        "frequency_hz": {"value": 5.0, "unit": "Hz", "low": 4.1, "high": 6.12, "refitted": True, "identifiable": True},
+        "damping_ratio": {"value": 0.3, "unit": "1", "low": 0.1, "high": 0.9, "refitted": True,
+                          "identifiable": False}}})
+    assert rows == [["viscera", "mass_kg", "6.00", "kg", "not refitted", "n/a"],
+                    ["viscera", "frequency_hz", "5.00", "Hz", "4.10 to 6.12", "yes"],
+                    ["viscera", "damping_ratio", "0.300", "1", "0.100 to 0.900", "no"]]
+    assert parameter_rows(None) == []

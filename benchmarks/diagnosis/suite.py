@@ -8,7 +8,7 @@ and size in the extension's own unit. The oracle arm runs on every case with an 
 first ``oracle_nulls`` calibration nulls (one job per null and extension: the oracle's null
 distribution).
 
-Names: ``<range>-<kind>-...`` (dev-sweep-viscera-z3-r1, fin-null-r07, dev-gnull-r01, cal-null-r12): none collides with a subject's name.
+Names: ``<range>-<kind>-...`` (dev-sweep-viscera-z3-r1, fin-null-r07, dev-gnull-r01, cal-null-r12, cal-gnull-r03): none collides with a subject's name.
 """
 from __future__ import annotations
 
@@ -49,6 +49,7 @@ def full_subset(suite: dict) -> dict:
             "seeds_per_size": suite["sweep"]["seeds_per_size"], "model_nulls": suite["nulls"]["model"],
             "generator_nulls": suite["nulls"]["generator"],
             "calibration_nulls": suite["calibration"]["nulls"],
+            "calibration_generator_nulls": suite["calibration"]["generator_nulls"],
             "oracle_nulls": suite["calibration"]["oracle_nulls"], "out_of_library": suite["out_of_library"]["kinds"],
             "pairs": len(suite["pairs"])}
 
@@ -72,8 +73,13 @@ def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -
     q = subset_of(suite, subset)
     if which == "calibration":
         n = max(q["calibration_nulls"], q["oracle_nulls"])
-        return [{"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + k, "kind": "null", "nuisance": True,
-                 "range": which, "oracle_null": k < q["oracle_nulls"]} for k in range(n)]
+        out = [{"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + k, "kind": "null", "nuisance": True,
+                "range": which, "oracle_null": k < q["oracle_nulls"]} for k in range(n)]
+        # generator-made nulls calibrate too: the thresholds must hold on recordings that went through
+        # files and the workflow's adapters, not only on the model's own output
+        return out + [{"name": f"{prefix}-gnull-r{k + 1:02d}", "seed": start + BLOCK["generator_null"] + k,
+                       "kind": "generator_null", "range": which, "oracle_null": False}
+                      for k in range(q["calibration_generator_nulls"])]
     out = _sweep(suite, q["extensions"], q["seeds_per_size"], prefix, start)
     for k, pair in enumerate(suite["pairs"][: q["pairs"]]):
         out.append({"name": f"{prefix}-pair-r{k + 1:02d}", "seed": start + BLOCK["pair"] + k, "kind": "pair",

@@ -26,6 +26,10 @@ design_commit: 22d36a7
 calibration:
   nulls: 59                     # n + 1 = 60: the 95 % order statistic is the 57th value, exactly 5 %
   oracle_nulls: 30              # of these, the first n also run the oracle arm (its null distribution)
+  # generator-made nulls (generated.py), their own seeds (9000 on): the thresholds are taken as the larger
+  # of the two kinds' (calibrate.py), so that each kind's false-positive rate is bounded; 20: the 95 %
+  # order statistic is then their largest value (a new one exceeds it with probability 1/21)
+  generator_nulls: 20
 sweep:                          # each library extension at log-spaced sizes, from invisible to obvious
   seeds_per_size: 2
   extensions:
@@ -90,6 +94,7 @@ subsets:
     model_nulls: 3
     generator_nulls: 1
     calibration_nulls: 0
+    calibration_generator_nulls: 0
     oracle_nulls: 4
     out_of_library: []
     pairs: 0
@@ -106,6 +111,7 @@ subsets:
     model_nulls: 8
     generator_nulls: 4
     calibration_nulls: 0
+    calibration_generator_nulls: 0
     oracle_nulls: 4
     out_of_library: [forefoot_fat_pad_large, hamstring_mass_large]
     pairs: 0
@@ -122,6 +128,7 @@ subsets:
       plate_dynamics: [1.061e-4, 2.894e-4, 7.958e-4]
     seeds_per_size: 1
     calibration_nulls: 0
+    calibration_generator_nulls: 0
     oracle_nulls: 4
   sweep:                        # the full suite but for the oracle's null distribution: 19 calibration
     # nulls per extension instead of 30, the fewest for which their largest gain is the exact 95 %
@@ -134,6 +141,7 @@ subsets:
     model_nulls: 0
     generator_nulls: 0
     calibration_nulls: 59
+    calibration_generator_nulls: 20
     oracle_nulls: 0
     out_of_library: []
     pairs: 0

@@ -21,7 +21,9 @@ from __future__ import annotations
 import itertools
 import math
 
-from model import parameter_value
+import numpy as np
+
+from model import parameter_value, updated
 from pipeline.fit.problem import LINEAR, LOG, FreeParameter
 
 PROBE_FRACTION = 0.5
@@ -158,3 +160,55 @@ def read_back(name: str, params) -> dict:
         return {"response_time_s": tau, "damping_ratio": value("force_plate.plate_damping_ratio"),
                 "amplifier_cutoff_ratio": tau / value("force_plate.amplifier_response_time_s")}
     raise KeyError(name)
+
+
+# the two-sided 95 % normal quantile: an extension parameter's interval is its linearised value +- Z95
+# sd (positive parameters in ln, so the interval stays positive)
+Z95 = 1.959963984540054
+UNIT_SUFFIXES = (("_n_per_m2", "N/m^2"), ("_m_per_s", "m/s"), ("_kg", "kg"), ("_hz", "Hz"), ("_s", "s"))
+
+
+def unit_of(parameter: str) -> str:
+    """The unit in a library parameter's name (docs/physics-library.md): mass_kg -> kg; "1" for a
+    ratio or fraction."""
+    return next((unit for suffix, unit in UNIT_SUFFIXES if parameter.endswith(suffix)), "1")
+
+
+def parameter_intervals(name: str, fit, uncertainty: dict, /, *, step: float = 1e-4) -> dict:
+    """{parameter: {value, unit, low, high, refitted, identifiable}} of extension ``name`` in a refit.
+
+    fit: the refit's FitResult; uncertainty: pipeline.fit.uncertainty.bootstrap of it (the sd of
+    each free parameter in its natural coordinate, ln for log scale, and their correlations). Each
+    of the extension's own parameters (read_back) is a function of the refit's addresses; its
+    variance is the gradient (finite differences of ``step`` in the natural coordinates) through
+    their covariance. A parameter no refitted address moves (a rider's mass: an outer value) has no
+    interval (low, high None; refitted False). identifiable: False when an address it depends on
+    is not identifiable by the bootstrap's criteria or sits at a bound."""
+    params = fit.params
+    values = read_back(name, params)
+    own = {p.address for p in free_parameters(name, params)}
+    free = [p for p in fit.free if p.address in own]
+    sd = uncertainty["sd_natural"]
+    weak = {item["address"] for item in uncertainty.get("not_identifiable", [])} | set(uncertainty.get("at_bound", []))
+    covariance = np.array([[sd[a.address] * sd[b.address] * uncertainty["correlation"][a.address][b.address]
+                            for b in free] for a in free])
+    gradient = {q: np.zeros(len(free)) for q in values}
+    for j, p in enumerate(free):
+        x = float(fit.values[p.address])
+        moved = math.exp(math.log(x) + step) if p.scale == LOG else x + step
+        shifted = read_back(name, updated(params, values={p.address: moved}))
+        for q, v in values.items():
+            f = (lambda y: math.log(y)) if v > 0 else (lambda y: y)
+            gradient[q][j] = (f(shifted[q]) - f(v)) / step
+    out = {}
+    for q, v in values.items():
+        g = gradient[q]
+        moved_by = [free[j].address for j in np.flatnonzero(np.abs(g) > 1e-9)]
+        entry = {"value": float(v), "unit": unit_of(q), "low": None, "high": None, "refitted": bool(moved_by),
+                 "identifiable": None}
+        if moved_by:
+            s = math.sqrt(max(float(g @ covariance @ g), 0.0))
+            low, high = (v * math.exp(-Z95 * s), v * math.exp(Z95 * s)) if v > 0 else (v - Z95 * s, v + Z95 * s)
+            entry.update(low=float(low), high=float(high), identifiable=not (set(moved_by) & weak))
+        out[q] = entry
+    return out

@@ -95,19 +95,24 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
         c = verdict["chosen"]
         names = " plus ".join(_values_text(n, c["values"][n]) for n in c["names"])
         verb = "explain" if len(c["names"]) > 1 else "explains"
-        return (f"{where} {names} {verb} it: held-out RMS error over 0-{1000 * mismatch['span_s']:.0f} ms falls from "
+        if verdict.get("remaining_structure"):
+            verb = "reduce" if len(c["names"]) > 1 else "reduces"
+        text = (f"{where} {names} {verb} it: held-out RMS error over 0-{1000 * mismatch['span_s']:.0f} ms falls from "
                 f"{base['rms_percent']:.1f} % to {c['rms_percent']:.1f} % of the peak (40-100 ms: "
-                f"{base['rms_late_percent']:.1f} % to {c['rms_late_percent']:.1f} %), the information criterion (BIC) "
-                f"improves by {-c['delta_bic']:.0f}, and the peak GRF error falls from {abs(base['peak_percent']):.1f} % "
-                f"to {abs(c['peak_percent']):.1f} %.")
+                f"{base['rms_late_percent']:.1f} % to {c['rms_late_percent']:.1f} %), the information criterion "
+                f"(misfit variance, effective sample size) improves by {-c['delta_ic']:.1f}, and the peak GRF error "
+                f"falls from {abs(base['peak_percent']):.1f} % to {abs(c['peak_percent']):.1f} %.")
+        if verdict.get("remaining_structure"):
+            text += (f" What it leaves ({c['rms_percent']:.1f} %) is still above the ordinary misfit "
+                     f"({thresholds['structure_threshold_percent']:.1f} % RMS, calibrated on null subjects): something "
+                     "else may be missing as well.")
+        return text
     if kind == "unexplained":
-        text = (f"{where} No extension in the library explains it: the held-out error stays above the ordinary "
-                f"misfit ({thresholds['structure_threshold_percent']:.1f} % RMS, calibrated on null subjects)")
-        partial = verdict.get("partial")
-        if partial is not None:
-            text += (f"; the best, {' plus '.join(partial['names'])}, lowers it from {base['rms_percent']:.1f} % to "
-                     f"{partial['rms_percent']:.1f} % but leaves a structured residual")
-        return text + ". Physics outside the library is the likely cause."
+        return (f"{where} No extension in the library explains it: the held-out error "
+                f"({base['rms_percent']:.1f} % RMS of the peak) is above the ordinary misfit "
+                f"({thresholds['structure_threshold_percent']:.1f} %, calibrated on null subjects) and no library "
+                f"extension lowers it by more than its own calibrated threshold ({_threshold_text(thresholds)}). "
+                "Physics outside the library is the likely cause.")
     structure = thresholds["structure_threshold_percent"]
     if base["rms_percent"] <= structure:
         misfit = f"is within the base model's ordinary misfit ({structure:.1f} %, calibrated on null subjects)"
@@ -117,6 +122,17 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
     return (f"Nothing detectable is missing: the held-out RMS error ({base['rms_percent']:.1f} % of the peak over "
             f"0-{1000 * mismatch['span_s']:.0f} ms) {misfit}, and no library extension lowers it by more than its "
             f"own calibrated threshold ({_threshold_text(thresholds)}).")
+
+
+def bounds_sentence(at_bounds: list) -> str:
+    """' The base fit put ... at the upper bound of its a-priori range (...)': said after the finding
+    (empty when no parameter sits at a bound)."""
+    if not at_bounds:
+        return ""
+    items = "; ".join(f"{b['address']} at the {b['bound']} bound ({b['limit']:.3g})" for b in at_bounds)
+    return (f" The base fit put {len(at_bounds)} parameter{'s' if len(at_bounds) > 1 else ''} at a bound of the "
+            f"a-priori range: {items}. The subject may lie outside that range: a mismatch there can be a prior that "
+            "does not fit this subject rather than missing physics.")
 
 
 def with_caution(text: str, caution: str | None) -> str:

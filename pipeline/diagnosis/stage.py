@@ -21,8 +21,9 @@ import numpy as np
 
 from model import simulate
 from pipeline.diagnosis import decide as decision
+from pipeline.diagnosis.candidates import parameter_intervals
 from pipeline.diagnosis.features import state_features
-from pipeline.diagnosis.finding import finding, with_caution
+from pipeline.diagnosis.finding import bounds_sentence, finding, with_caution
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
@@ -31,6 +32,7 @@ from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import Objective, time_shift_parameters
 from pipeline.fit.staged import StagedOptions, coupling_parameters, shift_only, torque_parameters
+from pipeline.fit.uncertainty import bootstrap
 
 # Refits: the three best-scoring extensions (docs/diagnosis.md: on the calibration suite the true
 # extension ranked first or second by the score test; a third slot is margin) and one pair slot.
@@ -156,7 +158,21 @@ def rank(context: Context) -> dict:
             "whiteness_p": float(max(whiteness))}
     base["structure"] = base["rms_percent"]
     return {"noise": noise, "locations": locations, "ranked": ranked, "base": base, "span_s": c.objective.end_s,
-            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out]}
+            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out],
+            "base_at_bounds": base_at_bounds(c.free, c.base_fit.values)}
+
+
+def base_at_bounds(free, values: dict) -> list:
+    """The base fit's parameters at a bound of their a-priori range: [{address, stage, value, bound
+    ("lower" | "upper"), limit}] (file units). A mismatch such a parameter could take up is a prior
+    that did not fit this subject before it is missing physics."""
+    out = []
+    for p in free:
+        side = p.bound_reached(values[p.address])
+        if side:
+            out.append({"address": p.address, "stage": p.stage, "value": float(values[p.address]), "bound": side,
+                        "limit": float(p.upper if side == "upper" else p.lower)})
+    return out
 
 
 def _candidate(context: Context, ranking: dict, names: list, progress=None) -> dict:
@@ -166,10 +182,13 @@ def _candidate(context: Context, ranking: dict, names: list, progress=None) -> d
                    rate_hz=context.rate_hz, noise_n=ranking["noise"]["plate_noise_n"], progress=progress)
     summary = _summary(result["held_out"])
     base = ranking["base"]
-    return {"names": list(names), "values": result["values"], **summary,
+    # each extension parameter's 95 % interval, linearised at the refit (the fit stage's block bootstrap)
+    uncertainty = bootstrap(result["fit"], priors=context.priors)
+    intervals = {name: parameter_intervals(name, result["fit"], uncertainty) for name in names}
+    return {"names": list(names), "values": result["values"], "extension_parameters": intervals, **summary,
             "reduction": 1.0 - summary["rms_percent"] / base["rms_percent"],
             "structure_after": summary["rms_percent"], "bic": result["bic"],
-            "delta_bic": float(result["bic"]["bic"] - base["bic"]["bic"]), "training_cost": result["training_cost"],
+            "training_cost": result["training_cost"],
             "k_added": result["k_added"], "evaluations": result["fit"].n_evaluations,
             "seconds": result["fit"].seconds, "params": result["params"].to_mapping()}
 
@@ -255,6 +274,8 @@ def _metrics(record: dict) -> dict:
 
 def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: dict) -> dict:
     """diagnosis.json's content (docs/data.md): the stable core and the details."""
+    singles = [_with_ic(s, ranking["base"]) for s in singles]
+    pair = None if pair is None else _with_ic(pair, ranking["base"])
     done = [s for s in singles if "skipped" not in s]
     pair_done = pair if pair is not None and "skipped" not in pair else None
     verdict = decision.decide(ranking["base"], done, pair_done,
@@ -267,13 +288,17 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
     extension = None if chosen is None else (chosen["names"][0] if len(chosen["names"]) == 1 else chosen["names"])
     return {
         "verdict": verdict["verdict"], "extension": extension, "mismatch": mismatch,
+        "extension_parameters": None if chosen is None else chosen.get("extension_parameters"),
         "before": _metrics(base), "after": _metrics(chosen) if chosen else None,
-        "finding": with_caution(finding(verdict, mismatch, base, thresholds=thresholds), ranking.get("caution")),
+        "finding": with_caution(finding(verdict, mismatch, base, thresholds=thresholds)
+                                + bounds_sentence(ranking.get("base_at_bounds") or []), ranking.get("caution")),
         "details": {
             "reason": verdict["reason"], "thresholds": thresholds,
             "before_trials": base["trials"], "after_trials": chosen["trials"] if chosen else None,
             "extension_values": chosen["values"] if chosen else None,
-            "partial": None if verdict["partial"] is None else verdict["partial"]["names"],
+            "remaining_structure": verdict["remaining_structure"],
+            "base_at_bounds": ranking.get("base_at_bounds") or [],
+            "effective_samples": decision.effective_samples(base),
             "noise": ranking["noise"], "whiteness_p": base["whiteness_p"],
             "bic_base": base["bic"], "fit_trials": ranking["fit_trials"], "held_out_trials": ranking["held_out"],
             "ranked": [{k: v for k, v in r.items() if k != "round_off"} for r in ranking["ranked"]],
@@ -281,6 +306,13 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
             "locations": {name: {k: v for k, v in loc.items()} for name, loc in ranking["locations"].items()},
         },
     }
+
+
+def _with_ic(candidate: dict, base: dict) -> dict:
+    """A refitted candidate with its change of the misfit information criterion (decide.delta_ic)."""
+    if "skipped" in candidate:
+        return candidate
+    return {**candidate, "delta_ic": decision.delta_ic(candidate, base)}
 
 
 def _public(candidate: dict) -> dict:

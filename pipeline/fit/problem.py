@@ -17,6 +17,9 @@ import numpy as np
 from pipeline.errors import InputError
 
 LOG, LINEAR = "log", "linear"
+# a fitted value this close to a bound, in the optimiser's unit coordinate, sits at the bound (the fit
+# wanted to go further): the fit report and the diagnosis say so
+BOUND_MARGIN = 1e-4
 # A nuisance parameter that is no model address: the shift of one trial's
 # recorded clock, ``time_shift_s.<trial>``. The plate's touchdown is the first
 # sample above a threshold, so the true contact lies up to one sample before
@@ -71,6 +74,12 @@ class FreeParameter:
         """value -> [0, 1] across the bounds (the optimiser's coordinate)."""
         low, high = self._span()
         return (self.natural(value) - low) / (high - low)
+
+    def bound_reached(self, value: float, *, margin: float = BOUND_MARGIN) -> str | None:
+        """"lower" or "upper" when ``value`` lies within ``margin`` of that bound (in the optimiser's
+        unit coordinate: the fit wanted to go further), else None."""
+        unit = self.to_unit(value)
+        return "lower" if unit < margin else ("upper" if unit > 1 - margin else None)
 
     def from_unit(self, unit: float) -> float:
         low, high = self._span()

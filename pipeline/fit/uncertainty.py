@@ -114,8 +114,7 @@ def bootstrap(result, /, *, replicates: int = DEFAULT_REPLICATES, seed: int = DE
     prior_sd = {prior.address: prior.sd for prior in priors}
     not_identifiable, at_bound = [], []
     for p, sd in zip(free, sd_natural):
-        unit = p.to_unit(values[p.address])
-        if unit < 1e-4 or unit > 1 - 1e-4:
+        if p.bound_reached(values[p.address]):
             at_bound.append(p.address)
         if p.address in prior_sd:
             ratio = sd / prior_sd[p.address]

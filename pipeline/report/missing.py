@@ -4,7 +4,7 @@ calibrated threshold, the held-out fit before and after, the figure), and every
 piece of this report that could not be filled, in one list."""
 from __future__ import annotations
 
-from pipeline.diagnosis.decide import accepted, reduction_thresholds, threshold_of
+from pipeline.diagnosis.decide import reduction_thresholds, threshold_of
 from pipeline.report import fmt
 from pipeline.report.data import SubjectData
 
@@ -54,22 +54,35 @@ def location_rows(locations: dict) -> list:
 
 def candidate_rows(diagnosis: dict) -> list:
     """Every refitted candidate: held-out RMS after [% of peak], its reduction against its own
-    calibrated threshold [%], the change of BIC, and whether it passes both tests."""
+    calibrated threshold [%], the change of the misfit information criterion (decide.delta_ic,
+    stored beside each candidate), and whether it passes both tests."""
     details = diagnosis.get("details", {})
     limits = reduction_thresholds(details["thresholds"]) if details.get("thresholds") else None
     shares = {r["name"]: r.get("score") for r in details.get("ranked", [])}
-    base = {"bic": details.get("bic_base")}
     rows = []
     for c in details.get("candidates", []):
         if "skipped" in c:
             continue
         names = c["names"]
         threshold = threshold_of(c, limits) if limits is not None else None
-        passes = threshold is not None and accepted(c, base, reduction_threshold=limits)
+        change = c.get("delta_ic")
+        passes = threshold is not None and change is not None and c["reduction"] > threshold and change < 0
         rows.append([" + ".join(names), fmt.num(shares.get(names[0]) if len(names) == 1 else None, 2),
                      fmt.num(c["rms_percent"], 2), fmt.num(100 * c["reduction"], 0),
-                     fmt.num(None if threshold is None else 100 * threshold, 0), fmt.sig(c["delta_bic"], 3),
+                     fmt.num(None if threshold is None else 100 * threshold, 0), fmt.num(change, 1),
                      "yes" if passes else "no"])
+    return rows
+
+
+def parameter_rows(extension_parameters) -> list:
+    """One row per parameter of the found extension(s): value, unit, 95 % interval, identifiable."""
+    rows = []
+    for name, parameters in (extension_parameters or {}).items():
+        for parameter, p in parameters.items():
+            interval = ("not refitted" if not p.get("refitted") else
+                        f"{fmt.sig(p.get('low'), 3)} to {fmt.sig(p.get('high'), 3)}")
+            identifiable = fmt.MISSING if p.get("identifiable") is None else ("yes" if p["identifiable"] else "no")
+            rows.append([name, parameter, fmt.sig(p.get("value"), 3), p.get("unit", ""), interval, identifiable])
     return rows
 
 
@@ -81,7 +94,10 @@ def metrics_rows(before, after) -> list:
 def _verdict_line(diagnosis: dict) -> str:
     extension = diagnosis.get("extension")
     named = "" if not extension else f" ({' plus '.join(extension) if isinstance(extension, list) else extension})"
-    return f"Verdict: {VERDICTS.get(diagnosis.get('verdict'), diagnosis.get('verdict'))}{named}."
+    more = ("; it leaves more than the ordinary misfit: something else may be missing as well"
+            if diagnosis.get("verdict") == "extension_found" and diagnosis.get("details", {}).get("remaining_structure")
+            else "")
+    return f"Verdict: {VERDICTS.get(diagnosis.get('verdict'), diagnosis.get('verdict'))}{named}{more}."
 
 
 def add(doc, subject: SubjectData, run, absent: list) -> list:
@@ -115,12 +131,22 @@ def _diagnosis(doc, diagnosis: dict, figure) -> None:
     rows = candidate_rows(diagnosis)
     if rows:
         doc.table(["extension (docs/physics-library.md)", "share explained (score test)",
-                   "held-out RMS after (% of peak)", "reduction (%)", "threshold (%)", "change of BIC",
+                   "held-out RMS after (% of peak)", "reduction (%)", "threshold (%)", "change of IC",
                    "accepted"], rows, title="Candidates refitted", size_pt=6.5,
                   note="An extension is accepted when its held-out reduction exceeds its own threshold, calibrated "
                        "on null subjects with nuisance (docs/diagnosis.md; false-positive rate at most 10 %), and "
-                       "the BIC improves (negative change). A threshold of 100 % or more cannot be passed: that "
-                       "extension is not distinguishable from the base model's ordinary misfit.")
+                       "the information criterion improves (negative change; the misfit's own variance and "
+                       "effective sample size, n_eff ln(RSS ratio) + k ln n_eff). A threshold of 100 % or more "
+                       "cannot be passed: that extension is not distinguishable from the base model's ordinary "
+                       "misfit.")
+    found = parameter_rows(diagnosis.get("extension_parameters"))
+    if found:
+        doc.table(["extension", "parameter", "value", "unit", "95 % interval", "identifiable"], found,
+                  title="The finding's parameters", size_pt=6.5,
+                  note="Linearised at the refit: the fit stage's block bootstrap of the refit's residuals, carried "
+                       "through to each parameter (ln scale for positive ones). 'not refitted': a value the refit "
+                       "holds (a rider's mass, set at the score test's estimate); 'no': a parameter it depends on is "
+                       "not identifiable or sits at a bound.")
     if diagnosis.get("before") or diagnosis.get("after"):
         doc.table(["fit metric", "base model", "with the accepted extension"],
                   metrics_rows(diagnosis.get("before"), diagnosis.get("after")),
