@@ -1,5 +1,6 @@
 """The diagnosis with the model, truth known: the score test ranks the hidden extension first on a
-simulated case; a null case with noise is 'nothing_missing'; the stage's records are complete.
+simulated case; a null case with noise is 'nothing_missing'; the stage's records are complete; the
+same case with one landing is 'insufficient_data', located, with no held-out numbers.
 
 Cases come from benchmarks/diagnosis/cases.py without nuisance (the benchmark has the nuisance arm);
 the base here is the truth without its extension (no staged fit: the score test's job is ranking).
@@ -17,17 +18,20 @@ from pipeline.diagnosis import stage
 REPO = Path(__file__).resolve().parents[1]
 
 
-def _context(spec, *, base_params=None):
-    case = build_case({"nuisance": False, "noise_n": 2.0, **spec}, trials=2)
+def _context(spec, *, base_params=None, trials=2):
+    case = build_case({"nuisance": False, "noise_n": 2.0, **spec}, trials=trials)
     fitted = case.model if base_params is None else base_params
     return case, stage.prepare(case.model, fitted, case.trials, fit_trials=[case.trials[0].name],
                                quiet_n=case.flight_noise_n, max_evaluations=3)
 
 
+BOTTOMING = {"name": "T1", "seed": 11, "extension": {"heel_pad_bottoming": {"stiffness_n_per_m2": 4e9}}}
+
+
 def test_score_test_ranks_the_hidden_extension_first():
     # heel-pad bottoming at 4e9 N/m^2 (the benchmark's large size); the fit's own parameters are
     # varied in the truth (cases.py), so the base must first absorb what it can (3 engine evaluations)
-    case, context = _context({"name": "T1", "seed": 11, "extension": {"heel_pad_bottoming": {"stiffness_n_per_m2": 4e9}}})
+    case, context = _context(BOTTOMING)
     ranking = stage.rank(context)
     ranked = ranking["ranked"]
     assert ranked[0]["name"] == "heel_pad_bottoming"
@@ -62,3 +66,53 @@ def test_null_case_with_noise_is_nothing_missing():
     # the base is the truth: its held-out error is noise (2 N of a 13 kN peak, 0.015 %) plus the
     # model's linear interpolation at 4 x the plate rate (under 0.5 % at the impact peak, docs/fit.md)
     assert diagnosis["before"]["rms_error_percent_span"] < 0.3
+
+
+def _held_out_values(record, path=""):
+    """Every value under a key naming held-out numbers, anywhere in a diagnosis record."""
+    if isinstance(record, dict):
+        for key, value in record.items():
+            if "held_out" in key or key in ("before", "after", "before_trials", "after_trials", "whiteness_p"):
+                yield f"{path}.{key}", value
+            yield from _held_out_values(value, f"{path}.{key}")
+    elif isinstance(record, list):
+        for k, value in enumerate(record):
+            yield from _held_out_values(value, f"{path}[{k}]")
+
+
+def test_one_landing_locates_the_residual_and_says_the_data_are_insufficient():
+    """The same bottoming case with its first landing alone: nothing is held out, so no candidate is
+    refitted (the slots need no model: None for the context), the residual is still located on the
+    fitted landing, the score test's ranking is a clue in the finding, and no held-out number is made
+    up from in-sample ones."""
+    limits = thresholds(REPO / "pipeline" / "diagnosis" / "calibration.yaml")
+    case, context = _context(BOTTOMING, trials=1)
+    assert [t.name for t in context.fit_trials] == ["drop01"] and context.held_out == []
+    ranking = stage.rank(context)
+    assert ranking["base"] is None and ranking["held_out"] == []
+    assert ranking["base_in_sample"]["sample"] == "in_sample"
+    assert ranking["ranked"][0]["name"] == "heel_pad_bottoming"
+    singles = [stage.refit_slot(None, ranking, slot=k) for k in range(stage.TOP_K)]
+    pair = stage.pair_slot(None, ranking, singles, thresholds=limits)
+    for record in singles + [pair]:
+        assert record["skipped"] == stage.NO_HELD_OUT and set(record) == {"slot", "skipped"}
+    diagnosis = stage.conclude(ranking, singles, pair, thresholds=limits)
+    assert diagnosis["verdict"] == "insufficient_data"
+    assert diagnosis["extension"] is None and diagnosis["before"] is None and diagnosis["after"] is None
+    assert "one landing" in diagnosis["details"]["reason"]
+    # where the residual lies is still computed: bottoming acts in the passive impact phase
+    mismatch = diagnosis["mismatch"]
+    assert mismatch["trial"] == "drop01" and mismatch["sign"] == 1
+    assert mismatch["peak_time_s"] < 0.020 and mismatch["start_s"] < 0.020
+    assert mismatch["in_sample_rms_percent"] == pytest.approx(ranking["base_in_sample"]["rms_percent"])
+    # no held-out numbers anywhere: every such key is null or empty
+    held = dict(_held_out_values(diagnosis))
+    assert held and all(value in (None, []) for value in held.values()), held
+    # the finding: where, in sample; the clue, said not to be a finding; the remedy
+    text = diagnosis["finding"]
+    assert "in-sample RMS error" in text and "held-out" not in text
+    assert f"{mismatch['in_sample_rms_percent']:.1f} % of the peak" in text
+    assert "ranks heel_pad_bottoming (" in text and "not a finding" in text
+    assert text.endswith("record at least two landings of the same task (one is fitted, the others test it out "
+                         "of sample).")
+    assert diagnosis["details"]["in_sample"]["trials"].keys() == {"drop01"}

@@ -4,6 +4,8 @@ finding's wording of thresholds that cannot be passed; and where the layout brea
 a long address in a narrow column."""
 from __future__ import annotations
 
+from matplotlib.text import Text
+
 from pipeline.diagnosis.finding import finding
 from pipeline.report.missing import candidate_rows, feature_words, location_rows, metrics_rows
 
@@ -101,3 +103,54 @@ def test_a_rider_mass_the_refit_did_not_fit_is_said_so():
     text = finding(verdict, mismatch, base, thresholds=THRESHOLDS)
     assert "13.5 kg (the score test's estimate, not refitted)" in text
     assert "2.8 Hz," in text and "not refitted" not in text.split("13.5 kg")[0]
+
+
+def _text(pages) -> str:
+    """The words drawn on the pages (each wrapped line is one text artist), whitespace collapsed."""
+    import re
+    return re.sub(r"\s+", " ", " ".join(t.get_text() for page in pages for t in page.findobj(Text)))
+
+
+def test_insufficient_data_is_said_with_its_reason_in_the_section_and_the_summary():
+    """One landing (pipeline.diagnosis.stage, conclude): section 10 gives the verdict with its
+    reason, the finding with the clue and the remedy, the located residual, and no held-out table
+    or refitted candidates; the summary's verdict column and note say what the verdict means."""
+    from pipeline.diagnosis.finding import insufficient_finding
+    from pipeline.diagnosis.stage import INSUFFICIENT_REASON, NO_HELD_OUT
+    from pipeline.report import missing, summary
+    from pipeline.report.data import RunInfo, SubjectData
+    from pipeline.report.layout import Document
+
+    mismatch = {"span_s": 0.2, "sign": 1, "peak_bw": 0.41, "start_s": 0.0, "end_s": 0.02,
+                "held_out_rms_percent": None, "in_sample_rms_percent": 2.08, "frequency_hz": None, "feature": None}
+    ranked = [{"name": "heel_pad_bottoming", "score": 0.61}, {"name": "plate_dynamics", "score": 0.16},
+              {"name": "viscera", "score": 0.0}]
+    location = {"role": "fit", "dominant_hz": 9.1, "windows": {"windows": {"0-15": {"mean": 0.04}}},
+                "signature": {"peak_value": 0.41, "peak_time_s": 0.004}, "features": []}
+    diagnosis = {"verdict": "insufficient_data", "extension": None, "before": None, "after": None,
+                 "mismatch": mismatch, "finding": insufficient_finding(mismatch, ranked, top=3),
+                 "details": {"reason": INSUFFICIENT_REASON, "thresholds": THRESHOLDS, "ranked": ranked,
+                             "candidates": [{"slot": k, "skipped": NO_HELD_OUT} for k in range(3)]
+                             + [{"slot": "pair", "skipped": NO_HELD_OUT}],
+                             "locations": {"land01": location}, "held_out_trials": []}}
+    one = SubjectData("one-landing", {}, "raw/one-landing/subject.yaml", "0" * 64, diagnosis=diagnosis)
+
+    doc = Document(header="test")
+    missing.add(doc, one, None, [])
+    text = _text(doc.finish(contents=False))
+    assert f"Verdict: insufficient data to decide what is missing. Why: {INSUFFICIENT_REASON}." in text
+    assert ("in-sample RMS error 2.1 % of the peak over 0-200 ms on the fitted landing; no landing was held out"
+            in text)
+    assert "ranks heel_pad_bottoming (0.61) and plate_dynamics (0.16) highest" in text and "viscera" not in text
+    assert "not a finding" in text and "record at least two landings of the same task" in text
+    assert "land01 fit" in text                                      # where the residual lies, by trial
+    assert "has not run" not in text
+    assert "Candidates refitted" not in text and "Held-out fit before and after" not in text
+
+    doc = Document(header="test")
+    none = SubjectData("no-diagnosis", {}, "raw/no-diagnosis/subject.yaml", "0" * 64)
+    summary.add(doc, [one, none], RunInfo(config={}, software={}, git_commit="abc123"))
+    text = _text(doc.finish(contents=False))
+    assert "insufficient_data (one landing)" in text.replace("_ ", "_")   # a narrow column breaks after "_"
+    assert "diagnosis not run" in text
+    assert "insufficient_data: the subject has one landing, so no extension can be tested out of sample" in text

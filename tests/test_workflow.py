@@ -392,6 +392,35 @@ def test_fit_stage_runs_for_every_subject_with_landings(workflow_run):
     assert not (work / "processed" / "pain-challis-2006" / "fit").exists()    # no recordings, no fit
 
 
+def test_a_subject_with_one_landing_gets_an_insufficient_data_diagnosis_and_its_report(workflow_run):
+    """The synthetic subject has one landing (land01): the diagnosis runs what it can (the residual
+    located, the score test), skips every refit slot, and its verdict reaches the report and the
+    summary with the reason, instead of 'has not run'."""
+    import json
+
+    from pipeline.diagnosis.stage import NO_HELD_OUT
+    from tests.test_report import joined, pdf_text
+
+    work, _, _, first = workflow_run
+    assert first.returncode == 0, first.stderr[-3000:]
+    processed = work / "processed" / "synthetic-01"
+    diagnosis = json.loads((processed / "diagnosis.json").read_text())
+    assert diagnosis["verdict"] == "insufficient_data" and diagnosis["extension"] is None
+    assert diagnosis["before"] is None and diagnosis["after"] is None
+    assert diagnosis["details"]["fit_trials"] == ["land01"] and diagnosis["details"]["held_out_trials"] == []
+    assert diagnosis["mismatch"]["trial"] == "land01" and diagnosis["mismatch"]["held_out_rms_percent"] is None
+    assert "record at least two landings" in diagnosis["finding"]
+    for name in ("refit_1", "refit_2", "refit_3", "pair"):
+        assert json.loads((processed / "diagnosis" / f"{name}.json").read_text())["skipped"] == NO_HELD_OUT
+    assert (processed / "diagnosis" / "before_after.png").stat().st_size > 10_000
+    text = joined(pdf_text(work / "reports" / "synthetic-01" / "validation.pdf")[0])
+    section = text[text.rindex("10. What is missing"):]
+    assert "Verdict: insufficient data to decide what is missing. Why: one landing" in section
+    assert "the diagnosis stage has not run" not in section
+    summary = joined(pdf_text(work / "reports" / "summary.pdf")[0])
+    assert "insufficient_data (one landing)" in summary.replace("_ ", "_")
+
+
 def test_opensim_export_passes_opensims_checks(workflow_run, tmp_path):
     """The synthetic and the OpenCap subjects' processed/<s>/opensim/ in OpenSim itself
     (tests/support/opensim_checks.py, docs/opensim.md): the model builds with the subject's

@@ -142,16 +142,22 @@ def _stored(candidate):
     return {k: v for k, v in candidate.items() if k not in ("params", "seconds")}
 
 
+def _slot_context(ranked: dict, base, inputs):
+    """The refit context, or None with no held-out trial: the slot is then skipped without a model,
+    so a one-landing subject's static slot jobs end at once instead of refitting the base."""
+    return _context(base, **inputs) if ranked["held_out"] else None
+
+
 def diagnose_refit(*, base, ranking, slot, out, params_out, **inputs):
-    context = _context(base, **inputs)
-    record = stage.refit_slot(context, files.read_json(ranking), slot=slot, progress=_say)
+    ranked = files.read_json(ranking)
+    record = stage.refit_slot(_slot_context(ranked, base, inputs), ranked, slot=slot, progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
 
 def diagnose_pair(*, base, ranking, singles, calibration, out, params_out, **inputs):
-    context = _context(base, **inputs)
-    record = stage.pair_slot(context, files.read_json(ranking), [files.read_json(p) for p in singles],
+    ranked = files.read_json(ranking)
+    record = stage.pair_slot(_slot_context(ranked, base, inputs), ranked, [files.read_json(p) for p in singles],
                              thresholds=thresholds(calibration), progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
@@ -172,9 +178,12 @@ def diagnose_conclude(*, ranking, singles, pair, calibration, grf, fitted, out, 
                 for name, rows in table.groupby(table["trial"].astype(str))}
     weight = read_parameter_file(fitted).body_weight_n
     label = diagnosis["extension"] if isinstance(diagnosis["extension"], str) else " + ".join(diagnosis["extension"] or [])
-    files.write_figure(figure, before_after_figure(ranked["base"], chosen, recorded, body_weight_n=weight,
+    # one landing: no held-out residual exists; the figure shows the fitted landing's, titled as in sample
+    before, role = ((ranked["base"], "held out") if ranked["base"] is not None
+                    else (ranked["base_in_sample"], "fitted, in sample"))
+    files.write_figure(figure, before_after_figure(before, chosen, recorded, body_weight_n=weight,
                                                    label=label, verdict=diagnosis["verdict"],
-                                                   locations=ranked.get("locations")))
+                                                   locations=ranked.get("locations"), role=role))
     print(diagnosis["finding"])
 
 

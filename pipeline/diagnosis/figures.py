@@ -1,6 +1,7 @@
 """Before/after figures for the report's "What is missing" section: per
-held-out trial, the recorded vertical GRF against the base model and the
-base plus the finding (top), and both residuals (bottom), in body weights.
+held-out trial (the fitted one, said so, when none is held out), the recorded
+vertical GRF against the base model and the base plus the finding (top), and
+both residuals (bottom), in body weights.
 The residual panel carries what the locate step found on the base residual:
 the analysis windows (shaded, named), the change points of its mean (dotted
 lines, or ticks on the bottom edge when there are many) and the segment means
@@ -42,12 +43,14 @@ def draw_location(axes, location: dict, /, *, span_ms) -> None:
 
 
 def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, recorded: dict, /, *,
-                        body_weight_n: float, label: str, verdict: str, locations: dict | None = None):
+                        body_weight_n: float, label: str, verdict: str, locations: dict | None = None,
+                        role: str = "held out"):
     """A matplotlib Figure. ``diagnosis_before`` / ``_after``: {"series": {trial: {time_s,
     residual_n}}} (the held-out residuals, recorded minus model [N]); ``recorded``: trial ->
     (time_s, grf_n) as recorded; ``label``: the finding's extension name (or the verdict);
     ``locations``: the ranking's locate() record per trial (windows, change points, segments of
-    the base residual in BW), drawn on the residual panel where given."""
+    the base residual in BW), drawn on the residual panel where given; ``role``: what the trials
+    are, in each panel's title ("fitted, in sample" when no landing was held out)."""
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
@@ -72,7 +75,7 @@ def before_after_figure(diagnosis_before: dict, diagnosis_after: dict | None, re
             top.plot(t, (grf - r1) / body_weight_n, color="tab:red", lw=1.1, ls="--", label=f"base + {label}")
             bottom.plot(t, r1 / body_weight_n, color="tab:red", lw=1.1, ls="--", label=f"base + {label}")
         bottom.axhline(0.0, color="grey", lw=0.6)
-        top.set_title(f"{trial} (held out)")
+        top.set_title(f"{trial} ({role})")
         top.set_ylabel("vertical GRF [BW]")
         bottom.set_ylabel("recorded - model [BW]")
         bottom.set_xlabel("time after touchdown [ms]")

@@ -55,8 +55,12 @@ def mismatch_sentence(mismatch: dict) -> str:
     word = "exceeds" if sign > 0 else "falls below"
     text = (f"The recorded vertical GRF {word} the model by up to {abs(mismatch['peak_bw']):.2f} BW between "
             f"{1000 * mismatch['start_s']:.0f} and {1000 * mismatch['end_s']:.0f} ms")
-    text += (f" (held-out RMS error {mismatch['held_out_rms_percent']:.1f} % of the peak over "
-             f"0-{1000 * mismatch['span_s']:.0f} ms).")
+    if mismatch.get("held_out_rms_percent") is not None:
+        text += (f" (held-out RMS error {mismatch['held_out_rms_percent']:.1f} % of the peak over "
+                 f"0-{1000 * mismatch['span_s']:.0f} ms).")
+    else:   # one landing: only the fitted landing's own error exists, and it is said to be in sample
+        text += (f" (in-sample RMS error {mismatch['in_sample_rms_percent']:.1f} % of the peak over "
+                 f"0-{1000 * mismatch['span_s']:.0f} ms on the fitted landing; no landing was held out).")
     if mismatch.get("frequency_hz"):
         text += f" The residual oscillates at about {mismatch['frequency_hz']:.0f} Hz"
     else:
@@ -117,6 +121,26 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
     return (f"Nothing detectable is missing: the held-out RMS error ({base['rms_percent']:.1f} % of the peak over "
             f"0-{1000 * mismatch['span_s']:.0f} ms) {misfit}, and no library extension lowers it by more than its "
             f"own calibrated threshold ({_threshold_text(thresholds)}).")
+
+
+REMEDY = "record at least two landings of the same task (one is fitted, the others test it out of sample)"
+
+
+def insufficient_finding(mismatch: dict, ranked: list, /, *, top: int) -> str:
+    """The sentence for ``insufficient_data`` (one landing): where the residual lies, the score
+    test's highest-ranked extensions as a clue (not a finding: none was tested out of sample) and
+    what to record."""
+    # a score that rounds to 0.00 is no clue: left out rather than printed as "(0.00)"
+    scored = [r for r in ranked if round(r["score"], 2) > 0][:top]
+    if scored:
+        names = [f"{r['name']} ({r['score']:.2f})" for r in scored]
+        listed = names[0] if len(names) == 1 else f"{', '.join(names[:-1])} and {names[-1]}"
+        clue = (f"The score test (the linearised share of the residual an extension could explain) ranks {listed} "
+                "highest: a clue to what may be missing, not a finding, since with one landing no candidate can be "
+                "tested out of sample.")
+    else:
+        clue = "The score test gives no library extension a positive score on the fitted landing."
+    return (f"{mismatch_sentence(mismatch)} {clue} Insufficient data to decide: {REMEDY}.")
 
 
 def with_caution(text: str, caution: str | None) -> str:

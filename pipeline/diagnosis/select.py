@@ -52,15 +52,17 @@ def grf_errors_n(params, trial, *, shift_s: float, rate_hz: float, span_s: float
     return trial.time_s[inside], -error
 
 
-def held_out_metrics(params, trials, *, objective: Objective, rate_hz: float) -> dict:
+def held_out_metrics(params, trials, *, objective: Objective, rate_hz: float, shifts: dict | None = None) -> dict:
     """trial -> {shift_s, rms_error_percent {0-15, 0-40, 0-100 (grf_metrics), 40-100, "span" (0 to
     the objective's end)}, peak_grf_error_percent, time_s, residual_n} for each held-out trial (its
-    own time shift, the model fixed)."""
+    own time shift, the model fixed). ``shifts``: trial -> the shift already fitted with the model
+    (a fit trial's, for its in-sample metrics with one landing), used instead of a new one."""
     span = objective.end_s
     out = {}
     for trial in trials:
-        shift = shift_only(params, trial, grf_windows=objective.grf_windows,
-                           grf_unit_fraction=objective.grf_unit_fraction, variant=objective.variant)
+        shift = (shifts[trial.name] if shifts is not None and trial.name in shifts else
+                 shift_only(params, trial, grf_windows=objective.grf_windows,
+                            grf_unit_fraction=objective.grf_unit_fraction, variant=objective.variant))
         fine = simulate(params.with_initial(trial.initial), duration_s=span + 0.005, output_rate_hz=rate_hz)
         metrics = grf_metrics(fine.time_from_touchdown_s, fit_columns(fine)["grf_y_n"], trial.time_s,
                               trial.grf_y_n, shift_s=shift)

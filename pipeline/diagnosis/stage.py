@@ -11,7 +11,10 @@ conclude), the benchmark and tests call ``diagnose`` which runs them all.
 apriori: the subject model (its values are the fit stage's starting values,
 bounds and prior centres); fitted: the fit stage's parameters; trials: every
 landing (pipeline.fit TrialData), those in ``fit_trials`` are fitted, the
-others held out.
+others held out. With no landing held out (a subject with one landing) the
+residual is still located and probed on the fit trial, no candidate is refitted
+and the verdict is ``insufficient_data``: a candidate is accepted only by its
+out-of-sample improvement, which one landing cannot measure.
 """
 from __future__ import annotations
 
@@ -22,7 +25,7 @@ import numpy as np
 from model import simulate
 from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.features import state_features
-from pipeline.diagnosis.finding import finding, with_caution
+from pipeline.diagnosis.finding import finding, insufficient_finding, with_caution
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
@@ -39,6 +42,12 @@ TOP_K = 3
 # at 5-6 Hz: a half period of 80-100 ms) shows mostly after 100 ms; the base is refitted over the
 # span first, so the base and every candidate are judged on the same window.
 SPAN_S = 0.200
+# Why a slot is not refitted with one landing: an in-sample improvement is what any added freedom
+# gives, so a refit could only be judged on a landing it was not fitted to.
+NO_HELD_OUT = "no held-out trial: a candidate cannot be tested out of sample with one landing"
+INSUFFICIENT_REASON = ("one landing: no trial is held out, so no candidate can be tested out of sample (the verdict "
+                       "rests on held-out errors); the residual is located and the score test ranked on the fitted "
+                       "landing only")
 
 
 @dataclass
@@ -73,17 +82,15 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
             span_s: float = SPAN_S, max_evaluations: int = 40, progress=None) -> Context:
     """The base refitted over the diagnosis span from the fit stage's parameters (the fit stage's
     free parameters, bounds and priors, the fit trials' time shifts; one engine call): its
-    residuals and Jacobian; the trial split. ``progress``: a callable taking one line per
-    engine iteration (None: silent)."""
+    residuals and Jacobian; the trial split (no held-out trial is accepted: one landing is still
+    located and probed, and ``conclude`` says why it cannot be tested). ``progress``: a callable
+    taking one line per engine iteration (None: silent)."""
     trials = list(trials)
     chosen = [t for t in trials if t.name in set(fit_trials)]
     held_out = [t for t in trials if t.name not in set(fit_trials)]
     if not chosen:
         raise InputError(None, "fit_trials", f"one of the landing trials ({', '.join(t.name for t in trials)})",
                          list(fit_trials))
-    if not held_out:
-        raise InputError(None, "trials", "at least two landing trials (one fitted, one held out)",
-                         f"{len(trials)} trial")
     torque_free, torque_priors = torque_parameters(apriori, options)
     coupling_free, coupling_priors = coupling_parameters(apriori, [], options)
     free, priors = torque_free + coupling_free, torque_priors + coupling_priors
@@ -149,14 +156,21 @@ def rank(context: Context) -> dict:
                    shifts=c.shifts, objective=c.objective, n_priors=len(c.base_fit.residuals["_priors"]),
                    grf_residual_bw={"time_s": time, "residual": residual, "scale": float(np.ptp(first.grf_y_n))},
                    duration_s=c.objective.end_s + 2 * first.sample_interval_s, rate_hz=c.rate_hz)
+    base_bic = bic(c.base, c.fit_trials, shifts=c.shifts, noise_n=noise["plate_noise_n"], rate_hz=c.rate_hz,
+                   added=0, span_s=c.objective.end_s)
+    out = {"noise": noise, "locations": locations, "ranked": ranked, "span_s": c.objective.end_s,
+           "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out]}
+    if not c.held_out:
+        # one landing: the base has no held-out summary (None, so nothing can read in-sample numbers as
+        # held-out ones); the fit trial's own residual, at its fitted shift, is kept under its own name
+        # for the finding's "where" and the figure
+        fitted = held_out_metrics(c.base, c.fit_trials, objective=c.objective, rate_hz=c.rate_hz, shifts=c.shifts)
+        return {**out, "base": None, "base_in_sample": {**_summary(fitted), "sample": "in_sample", "bic": base_bic}}
     held = held_out_metrics(c.base, c.held_out, objective=c.objective, rate_hz=c.rate_hz)
     whiteness = [ljung_box(m["residual_n"] / noise["plate_noise_n"])["p_value"] for m in held.values()]
-    base = {**_summary(held), "bic": bic(c.base, c.fit_trials, shifts=c.shifts, noise_n=noise["plate_noise_n"],
-                                         rate_hz=c.rate_hz, added=0, span_s=c.objective.end_s),
-            "whiteness_p": float(max(whiteness))}
+    base = {**_summary(held), "bic": base_bic, "whiteness_p": float(max(whiteness))}
     base["structure"] = base["rms_percent"]
-    return {"noise": noise, "locations": locations, "ranked": ranked, "base": base, "span_s": c.objective.end_s,
-            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out]}
+    return {**out, "base": base}
 
 
 def _candidate(context: Context, ranking: dict, names: list, progress=None) -> dict:
@@ -176,7 +190,10 @@ def _candidate(context: Context, ranking: dict, names: list, progress=None) -> d
 
 def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_K, progress=None) -> dict:
     """The refit of the extension ranked ``slot`` (0-based) by the probe, or a 'not ranked high
-    enough' record when ``slot`` >= top or the probe ranked fewer; ``progress``: as for refit."""
+    enough' record when ``slot`` >= top or the probe ranked fewer, a skipped record when no trial is
+    held out (``context`` is then not used: None will do); ``progress``: as for refit."""
+    if not ranking["held_out"]:
+        return {"slot": slot, "skipped": NO_HELD_OUT}
     ranked = [r for r in ranking["ranked"] if r["score"] > 0]
     if slot >= top or slot >= len(ranked):
         return {"slot": slot, "skipped": f"not ranked high enough (slot {slot + 1} of {top}; "
@@ -195,7 +212,10 @@ def pair_slot(context: Context, ranking: dict, singles: list, /, *, thresholds: 
               progress=None) -> dict:
     """The two singles with the largest held-out reduction refitted together; a 'not needed'
     record when a single extension explains the residual (with ``thresholds``; None: always
-    refit, as the benchmark does so that the thresholds can be applied afterwards)."""
+    refit, as the benchmark does so that the thresholds can be applied afterwards); skipped when no
+    trial is held out, as the singles are."""
+    if not ranking["held_out"]:
+        return {"slot": "pair", "skipped": NO_HELD_OUT}
     done = [s for s in singles if "skipped" not in s]
     if thresholds is not None and any(explains(s, ranking, thresholds) for s in done):
         return {"slot": "pair", "skipped": "not needed: a single extension explains the residual"}
@@ -218,6 +238,9 @@ def _mismatch(ranking: dict) -> dict:
     sig = location["signature"]
     frequency = sig.get("frequency_hz")
     start, end = _hot_bins(location["windows"]["bins"], sig["peak_time_s"], sig["sign"])
+    base = ranking["base"]
+    # one landing: no held-out RMS exists (null); the fit trial's in-sample RMS is given under its own name
+    in_sample = {} if base is not None else {"in_sample_rms_percent": ranking["base_in_sample"]["rms_percent"]}
     return {"signal": "vertical GRF", "unit": "BW", "trial": location["trial"],
             "start_s": start, "end_s": end, "peak_bw": sig["peak_value"],
             "signature_window_s": [sig["window_start_s"], sig["window_end_s"]],
@@ -225,7 +248,7 @@ def _mismatch(ranking: dict) -> dict:
             "frequency_hz": frequency, "spectrum_dominant_hz": location["dominant_hz"],
             "feature": location["features"][0] if location["features"] else None,
             "windows_bw": {k: v["mean"] for k, v in location["windows"]["windows"].items()},
-            "held_out_rms_percent": ranking["base"]["rms_percent"],
+            "held_out_rms_percent": None if base is None else base["rms_percent"], **in_sample,
             "span_s": ranking["span_s"]}
 
 
@@ -255,6 +278,8 @@ def _metrics(record: dict) -> dict:
 
 def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: dict) -> dict:
     """diagnosis.json's content (docs/data.md): the stable core and the details."""
+    if not ranking["held_out"]:
+        return _insufficient(ranking, singles, pair, thresholds=thresholds)
     done = [s for s in singles if "skipped" not in s]
     pair_done = pair if pair is not None and "skipped" not in pair else None
     verdict = decision.decide(ranking["base"], done, pair_done,
@@ -279,6 +304,28 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
             "ranked": [{k: v for k, v in r.items() if k != "round_off"} for r in ranking["ranked"]],
             "candidates": [_public(s) for s in singles] + ([_public(pair)] if pair is not None else []),
             "locations": {name: {k: v for k, v in loc.items()} for name, loc in ranking["locations"].items()},
+        },
+    }
+
+
+def _insufficient(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: dict) -> dict:
+    """diagnosis.json with no landing held out: where the residual lies and what the score test
+    ranks (a clue), no held-out numbers (before, after and their per-trial details are null; the
+    fit trial's own metrics are under details.in_sample, labelled as such)."""
+    in_sample = ranking["base_in_sample"]
+    mismatch = _mismatch(ranking)
+    return {
+        "verdict": "insufficient_data", "extension": None, "mismatch": mismatch, "before": None, "after": None,
+        "finding": with_caution(insufficient_finding(mismatch, ranking["ranked"], top=TOP_K), ranking.get("caution")),
+        "details": {
+            "reason": INSUFFICIENT_REASON, "thresholds": thresholds, "before_trials": None, "after_trials": None,
+            "in_sample": {**_metrics(in_sample), "trials": in_sample["trials"],
+                          "note": "the fitted landing's own residual: not a test of the model"},
+            "extension_values": None, "partial": None, "noise": ranking["noise"], "whiteness_p": None,
+            "bic_base": in_sample["bic"], "fit_trials": ranking["fit_trials"], "held_out_trials": ranking["held_out"],
+            "ranked": [{k: v for k, v in r.items() if k != "round_off"} for r in ranking["ranked"]],
+            "candidates": [_public(s) for s in singles] + ([_public(pair)] if pair is not None else []),
+            "locations": {name: dict(loc) for name, loc in ranking["locations"].items()},
         },
     }
 

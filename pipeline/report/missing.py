@@ -11,7 +11,8 @@ from pipeline.report.data import SubjectData
 TITLE = "What is missing"
 VERDICTS = {"nothing_missing": "nothing detectable is missing",
             "extension_found": "an extension of the model explains the mismatch",
-            "unexplained": "unexplained: no physics in the library accounts for the residual"}
+            "unexplained": "unexplained: no physics in the library accounts for the residual",
+            "insufficient_data": "insufficient data to decide what is missing"}
 WINDOWS = ("0-15", "15-40", "40-100", "100-200")
 METRICS = (("rms_error_percent_span", "held-out RMS error over the diagnosis span (% of peak)"),
            ("rms_error_percent_40_100ms", "held-out RMS error, 40-100 ms (% of peak)"),
@@ -81,7 +82,12 @@ def metrics_rows(before, after) -> list:
 def _verdict_line(diagnosis: dict) -> str:
     extension = diagnosis.get("extension")
     named = "" if not extension else f" ({' plus '.join(extension) if isinstance(extension, list) else extension})"
-    return f"Verdict: {VERDICTS.get(diagnosis.get('verdict'), diagnosis.get('verdict'))}{named}."
+    line = f"Verdict: {VERDICTS.get(diagnosis.get('verdict'), diagnosis.get('verdict'))}{named}."
+    reason = (diagnosis.get("details") or {}).get("reason")
+    # the verdict that depends on the data rather than the physics says why beside it
+    if diagnosis.get("verdict") == "insufficient_data" and reason:
+        line += f" Why: {reason}."
+    return line
 
 
 def add(doc, subject: SubjectData, run, absent: list) -> list:
@@ -126,7 +132,12 @@ def _diagnosis(doc, diagnosis: dict, figure) -> None:
                   metrics_rows(diagnosis.get("before"), diagnosis.get("after")),
                   title="Held-out fit before and after",
                   note="Mean over the held-out trials; n/a: no extension was accepted.")
-    if figure is not None:
+    if figure is not None and diagnosis.get("verdict") == "insufficient_data":
+        doc.image(figure, height_in=4.2,
+                  caption="The fitted landing (in sample: no landing was held out): the recorded vertical GRF "
+                          "against the base model refitted to it (top); recorded minus model (bottom). Look for "
+                          "where the residual is largest; a second landing would test what might remove it.")
+    elif figure is not None:
         doc.image(figure, height_in=4.2,
                   caption="Held-out landings: the recorded vertical GRF against the fitted base model and, when "
                           "the diagnosis found one, the base plus the extension (top); recorded minus model "

@@ -47,6 +47,19 @@ def fit_rows(subjects) -> list:
     return rows
 
 
+INSUFFICIENT_NOTE = (" insufficient_data: the subject has one landing, so no extension can be tested out of sample; "
+                     "its report says where the residual lies. Record at least two landings of the same task.")
+
+
+def verdict_cell(diagnosis) -> str:
+    """The diagnosis verdict in the summary's table; insufficient_data with its cause in short (the
+    table's note says what it means), since it is about the data, not the physics."""
+    if diagnosis is None:
+        return "diagnosis not run"
+    verdict = str(diagnosis.get("verdict", "diagnosis not run"))
+    return f"{verdict} (one landing)" if verdict == "insufficient_data" else verdict
+
+
 def load_rows(subjects) -> list:
     rows = []
     for s in subjects:
@@ -58,8 +71,7 @@ def load_rows(subjects) -> list:
                                          for j in JOINTS))
         peaks = " / ".join(fmt.num(by.loc[(v, "ankle"), "peak_grf_bw"], 1) if by is not None and (v, "ankle") in by.index
                            and "peak_grf_bw" in by else fmt.MISSING for v in ("wobbling", "rigid", "rigid_legs"))
-        verdict = (s.diagnosis or {}).get("verdict", "diagnosis not run") if s.diagnosis is not None else "diagnosis not run"
-        rows.append((s.name, peaks, *reductions, str(verdict)))
+        rows.append((s.name, peaks, *reductions, verdict_cell(s.diagnosis)))
     seed = SEED["table5"]
     rows.append(("seed (Pain & Challis 2006)", "16.2 / 40.5 / 31.4",
                  " / ".join(fmt.num(100 * (abs(seed[j][2]) - abs(seed[j][0])) / abs(seed[j][2]), 0) for j in JOINTS),
@@ -82,7 +94,8 @@ def add(doc, subjects, run) -> None:
                "JRF reduction ankle / knee / hip (%)", "diagnosis verdict"], load_rows(subjects),
               title="Loads: rigid against wobbling, and the diagnosis", size_pt=6.5,
               note="Reduction: (rigid - wobbling) / rigid of the peak joint torque and peak vertical joint reaction "
-                   "force, same parameters in both variants.")
+                   "force, same parameters in both variants." + INSUFFICIENT_NOTE * any(
+                       (s.diagnosis or {}).get("verdict") == "insufficient_data" for s in subjects))
     curves, styles = {}, {}
     for index, s in enumerate(subjects):
         if s.landing_grf is None:

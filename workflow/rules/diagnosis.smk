@@ -1,8 +1,9 @@
 # Diagnosis of missing physics (docs/diagnosis.md; outputs in docs/data.md, "diagnosis"). Static jobs:
 # rank (locate, noise, score test), one refit per ranked slot (TOP_K of them, each its own job, so
 # --cores N or a cluster runs them in parallel; a slot beyond what the score test ranks exits at
-# once with a "not ranked high enough" record), one pair slot, conclude. Static slots rather than a
-# checkpoint: `snakemake -n` plans every job before anything runs.
+# once with a "not ranked high enough" record, or with one landing a "no held-out trial" record), one
+# pair slot, conclude. Static slots rather than a checkpoint: `snakemake -n` plans every job before
+# anything runs.
 
 DIAGNOSIS_SLOTS = 3         # pipeline.diagnosis.stage.TOP_K
 CALIBRATION = project_file("pipeline", "diagnosis", "calibration.yaml")
@@ -17,9 +18,11 @@ def _has_rule(name):
 
 
 def diagnosis_outputs(subject):
-    """The diagnosis stage's outputs (relative to processed/<subject>/): where the fit stage runs
-    (workflow/rules/fit.smk) and there are two landings or more (one fitted, one held out)."""
-    if not _has_rule("fit") or len(fit_trials(subject)) < 2:
+    """The diagnosis stage's outputs (relative to processed/<subject>/): wherever the fit stage runs
+    (workflow/rules/fit.smk). With one landing nothing is held out: the rank job still locates the
+    residual and runs the score test, the slots exit at once and the verdict is insufficient_data,
+    which tells a new user what the data lack instead of leaving the report's section empty."""
+    if not _has_rule("fit") or not fit_trials(subject):
         return []
     return ["diagnosis.json", "diagnosis/before_after.png", "diagnosis/ranking.json", "diagnosis/base.yaml"] + [
         f"diagnosis/refit_{k}.{ext}" for k in range(1, DIAGNOSIS_SLOTS + 1) for ext in ("json", "yaml")] + [
