@@ -84,9 +84,14 @@ def test_quick_and_session_list_generator_nulls_with_a_method_arm_only():
         generated = {n: a for n, a in arms.items() if "-gnull-" in n}
         assert len(generated) == suite["subsets"][subset]["generator_nulls"] >= 1
         assert all(a == {"method"} for a in generated.values())
-    assert not [n for n, _ in jobs(subset="calibration", recalibrate=True) if "-gnull-" in n]
+    # the calibration range has its own, seeds apart from the scored ranges'
+    calibration = [n for n, _ in jobs(subset="calibration", recalibrate=True) if "-gnull-" in n]
+    assert len(calibration) == suite["calibration"]["generator_nulls"]
+    assert all(n.startswith("cal-gnull-") for n in calibration)
     specs = [c for c in all_cases().values() if c["kind"] == "generator_null"]
-    assert len(specs) == 2 * suite["nulls"]["generator"]          # development and final
+    assert len(specs) == 2 * suite["nulls"]["generator"] + suite["calibration"]["generator_nulls"]
+    seeds = {c["range"]: [s["seed"] for s in specs if s["range"] == c["range"]] for c in specs}
+    assert max(seeds["calibration"]) < min(seeds["development"]) < min(seeds["final"])
 
 
 def test_the_base_job_builds_it_with_the_runs_options(spec, tmp_path, monkeypatch):

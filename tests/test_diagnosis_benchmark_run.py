@@ -83,8 +83,10 @@ def test_progress_line_estimates_the_time_left_from_the_pace_so_far():
 def test_the_calibration_subset_is_the_calibration_nulls_method_arm_alone():
     listed = jobs(subset="calibration", recalibrate=True)
     assert {arm for _, arm in listed} == {"method"}
-    assert all(case.startswith("cal-null-") for case, _ in listed)
-    assert len(listed) == load()["calibration"]["nulls"]
+    model = [case for case, _ in listed if case.startswith("cal-null-")]
+    generated = [case for case, _ in listed if case.startswith("cal-gnull-")]
+    assert len(model) == load()["calibration"]["nulls"] and len(generated) == load()["calibration"]["generator_nulls"]
+    assert len(model) + len(generated) == len(listed)
     assert jobs(subset="calibration") == []         # without --recalibrate there is nothing to run
 
 

@@ -98,10 +98,6 @@ def test_every_refit_says_where_it_is_while_it_runs(diagnosed):
         assert any(re.match(rf"refit {name}, start \d+ of \d+: iteration \d+: best cost", line) for line in during)
 
 
-@pytest.mark.xfail(strict=True, reason="known failure since the 2026-12-15 recalibration (docs/diagnosis.md): the "
-                   "bottoming refit lowers the held-out error by 49 % but leaves 1.23 % of the peak, above the "
-                   "structure threshold of 1.18 %, so the verdict is 'unexplained' with bottoming as the partial "
-                   "explanation; its stiffness comes back at 3.5e9 (truth 4e9)")
 def test_diagnose_command_names_the_concealed_extension(diagnosed):
     _, diagnosis, _ = diagnosed
     assert diagnosis["verdict"] == "extension_found"
@@ -111,3 +107,10 @@ def test_diagnose_command_names_the_concealed_extension(diagnosed):
     values = diagnosis["details"]["extension_values"]["heel_pad_bottoming"]
     assert values["stiffness_n_per_m2"] == pytest.approx(4e9, rel=0.25)
     assert "heel_pad_bottoming" in diagnosis["finding"]
+    # the finding's parameters with their interval: the same values, in their units, a positive
+    # interval around each, the stiffness's wide enough to be honest about one fitted landing
+    found = diagnosis["extension_parameters"]["heel_pad_bottoming"]
+    stiffness = found["stiffness_n_per_m2"]
+    assert stiffness["value"] == pytest.approx(values["stiffness_n_per_m2"]) and stiffness["unit"] == "N/m^2"
+    assert 0 < stiffness["low"] < stiffness["value"] < stiffness["high"] and stiffness["refitted"]
+    assert found["onset_fraction"]["unit"] == "1"

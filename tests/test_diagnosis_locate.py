@@ -122,12 +122,12 @@ def test_decision_nothing_missing_on_a_null():
     assert out["verdict"] == "nothing_missing" and out["chosen"] is None
 
 
-def test_decision_extension_found_needs_reduction_and_the_information_criterion():
+def test_decision_extension_found_needs_the_reduction_beyond_its_threshold():
     base = _base(4.0)
     good = _candidate(["heel_pad_bottoming"], 0.6, 1.6, 50.0)
     assert decision.decide(base, [good], None, **LIMITS)["chosen"] is good
-    worse_training = _candidate(["heel_pad_bottoming"], 0.6, 1.6, 150.0)
-    assert decision.decide(base, [worse_training], None, **LIMITS)["verdict"] == "unexplained"
+    short = _candidate(["heel_pad_bottoming"], 0.29, 1.6, 50.0)
+    assert decision.decide(base, [short], None, **LIMITS)["verdict"] == "unexplained"
 
 
 def test_the_correlation_time_of_an_ar1_series_is_its_closed_form():
@@ -146,16 +146,15 @@ def test_the_correlation_time_of_an_ar1_series_is_its_closed_form():
 
 def test_a_correlated_misfit_counts_as_its_effective_samples():
     """The same 20 % drop of the training RSS with three added parameters: against a white misfit of
-    241 samples it is evidence (241 ln 0.8 + 3 ln 241 < 0); against a smooth one (a 20 Hz oscillation
-    sampled at 1200 Hz: a correlation time of tens of samples, n_eff a handful) it is not."""
+    241 samples the information criterion calls it better (241 ln 0.8 + 3 ln 241 < 0); against a
+    smooth one (20 and 7 Hz sampled at 1200 Hz: a correlation time of tens of samples, n_eff a
+    handful) worse."""
     candidate = _candidate(["viscera"], 0.5, 1.0, 80.0, k=3)
     white = _base(4.0)
     smooth = _base(4.0, residual=np.sin(2 * np.pi * 20 * np.arange(241) / 1200)
                    + 0.5 * np.sin(2 * np.pi * 7 * np.arange(241) / 1200))
     assert decision.effective_samples(white) > 150 and decision.effective_samples(smooth) < 20
     assert decision.delta_ic(candidate, white) < 0 < decision.delta_ic(candidate, smooth)
-    assert decision.decide(white, [candidate], None, **LIMITS)["verdict"] == "extension_found"
-    assert decision.decide(smooth, [candidate], None, **LIMITS)["verdict"] == "unexplained"
 
 
 def test_an_accepted_extension_that_leaves_structure_is_named_with_what_it_leaves():

@@ -17,10 +17,10 @@ def _candidate(names, reduction, delta_ic, rms=1.0):
     return {"names": names, "reduction": reduction, "delta_ic": delta_ic, "rms_percent": rms}
 
 
-def test_each_candidate_is_judged_by_its_own_threshold_and_the_information_criterion():
+def test_each_candidate_is_judged_by_its_own_threshold_with_the_information_criterion_beside_it():
     diagnosis = {"details": {"thresholds": THRESHOLDS, "ranked": [{"name": "viscera", "score": 0.4}],
-                             "candidates": [_candidate(["viscera"], 0.35, -10.0),        # passes both
-                                            _candidate(["viscera"], 0.35, +10.0),        # criterion worse
+                             "candidates": [_candidate(["viscera"], 0.35, +10.0),        # 35 % > 30 %: the IC
+                                            _candidate(["viscera"], 0.25, -10.0),        # 25 % < 30 %  is no test
                                             _candidate(["plate_dynamics"], 0.9, -10.0),  # 90 % < 120 %
                                             _candidate(["viscera", "plate_dynamics"], 0.26, -1.0),  # pair: 25 %
                                             {"slot": 2, "skipped": "not ranked high enough"}]}}
@@ -29,6 +29,7 @@ def test_each_candidate_is_judged_by_its_own_threshold_and_the_information_crite
     assert [r[-1] for r in rows] == ["yes", "no", "no", "yes"]
     assert [r[4] for r in rows] == ["30", "30", "120", "25"]            # thresholds in %
     assert rows[0][1] == "0.40" and rows[3][1] == "n/a"                 # the score test's share: singles only
+    assert [r[5] for r in rows] == ["10.0", "-10.0", "-10.0", "-1.0"]   # the change of IC, as stored
 
 
 def test_locations_in_body_weights_and_milliseconds_with_the_feature_in_words():

@@ -9,8 +9,7 @@ pipeline/diagnosis/calibration.yaml.
 Statistics per null subject (docs/diagnosis.md, "Thresholds"):
 * D*: the largest held-out reduction a candidate could be accepted with:
   max(best single's D, pair's D - best single's D) (a pair must beat the best
-  single by the threshold again), over candidates whose misfit information
-  criterion improves (decide.delta_ic);
+  single by the threshold again), over every refitted candidate;
 * S: the base's held-out RMS error over the span [% of peak].
 A false positive needs D* > reduction threshold or S > structure threshold,
 so each threshold at the 95 % quantile of its null distribution bounds the
@@ -31,7 +30,6 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from pipeline.diagnosis.decide import improves_ic
 
 ROOT = Path(__file__).resolve().parents[2]
 HOME = ROOT / "pipeline" / "diagnosis" / "calibration.yaml"
@@ -41,10 +39,10 @@ QUANTILE = 0.95
 def null_statistics(record: dict) -> dict:
     """D* and S of one null case's stored run (run.py)."""
     base = record["ranking"]["base"]
-    singles = [s for s in record["singles"] if "skipped" not in s and improves_ic(s, base)]
+    singles = [s for s in record["singles"] if "skipped" not in s]
     best = max((s["reduction"] for s in singles), default=0.0)
     pair = record["pair"]
-    pair_excess = (pair["reduction"] - best) if "skipped" not in pair and improves_ic(pair, base) else 0.0
+    pair_excess = (pair["reduction"] - best) if "skipped" not in pair else 0.0
     return {"name": record["spec"]["name"], "seed": record["spec"]["seed"], "d_star": max(best, pair_excess, 0.0),
             "best_single": best, "pair_excess": pair_excess, "structure": base["rms_percent"]}
 
@@ -60,9 +58,8 @@ def order_statistic(values, quantile: float = QUANTILE) -> tuple:
 def per_extension(records: list, *, quantile: float = QUANTILE) -> dict:
     """Thresholds per extension (and for a pair's excess over the best single): tau_X = c s_X.
 
-    s_X, the extension's own null scale: the 75 % quantile of its accepted-able null reductions
-    max(D_X, 0) (0 where it was not refitted or its information criterion did not improve), floored at the median
-    |D| of every null refit (an extension the nulls never move gets the suite's typical spread);
+    s_X, the extension's own null scale: the 75 % quantile of its null reductions max(D_X, 0) (0
+    where it was not refitted), floored at the median |D| of every null refit (an extension the nulls never move gets the suite's typical spread);
     c: the distribution-free 95 % order statistic of the studentised maximum max_X D_X / s_X over
     the nulls, so that the rule with every tau_X keeps a new null below all of them with
     probability >= 95 %."""
@@ -73,19 +70,16 @@ def per_extension(records: list, *, quantile: float = QUANTILE) -> dict:
     for record in records:
         row = dict.fromkeys(names, 0.0)
         best = 0.0
-        base = record["ranking"]["base"]
         for s in record["singles"]:
             if "skipped" in s:
                 continue
             every.append(abs(s["reduction"]))
-            if improves_ic(s, base):
-                row[s["names"][0]] = max(s["reduction"], 0.0)
-                best = max(best, s["reduction"])
+            row[s["names"][0]] = max(s["reduction"], 0.0)
+            best = max(best, s["reduction"])
         pair = record["pair"]
         if "skipped" not in pair:
             every.append(abs(pair["reduction"] - best))
-            if improves_ic(pair, base):
-                row["pair"] = max(pair["reduction"] - best, 0.0)
+            row["pair"] = max(pair["reduction"] - best, 0.0)
         table.append(row)
     floor = float(np.median(every))
     scale = {n: max(floor, float(np.quantile([row[n] for row in table], 0.75))) for n in names}
@@ -135,8 +129,7 @@ def calibrate(records: list, *, quantile: float = QUANTILE) -> dict:
             "why": "each threshold at the 95 % quantile of its null statistic, the larger of the two kinds': "
                    "false-positive rate <= 5 % + 5 % = 10 % (union bound) on each kind of null",
             "statistics": "reduction: max(best single's held-out RMS reduction, pair's reduction minus the best "
-                          "single's) over candidates whose misfit information criterion improves "
-                          "(pipeline.diagnosis.decide.delta_ic); structure: the base's held-out RMS error over the "
+                          "single's) over every refitted candidate; structure: the base's held-out RMS error over the "
                           "span [% of peak]",
             "per_extension_method": per_extension.__doc__.split("\n\n", 1)[1].strip(),
             "kinds": per_kind,

@@ -1,406 +1,654 @@
 # Diagnosis thresholds, derived from simulation (never tuned to the scored cases):
 # written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, "Thresholds".
-reduction_threshold: 0.5811710949176201
+reduction_threshold: 0.5809363321989564
 reduction_thresholds:
-  viscera: 0.23769328833152936
-  heel_pad_bottoming: 0.23769328833152936
-  heel_pad_hysteresis: 0.23769328833152936
-  torque_onset: 0.23769328833152936
-  arm_mass: 0.23769328833152936
-  cubic_coupling: 0.23769328833152936
-  plate_dynamics: 0.881186888338947
-  pair: 0.23769328833152936
-structure_threshold_percent: 1.1798836376864177
+  viscera: 0.24165760134919997
+  heel_pad_bottoming: 0.24165760134919997
+  heel_pad_hysteresis: 0.3085544040722286
+  torque_onset: 0.24165760134919997
+  arm_mass: 0.24165760134919997
+  cubic_coupling: 0.24165760134919997
+  plate_dynamics: 0.7870168511937286
+  pair: 0.24165760134919997
+structure_threshold_percent: 1.4744123816258012
 provenance:
-  suite: 'benchmarks/diagnosis/suite.yaml: calibration (null subjects with nuisance,
-    cases.py)'
-  seeds: 1000-1058
-  cases: 59
+  suite: 'benchmarks/diagnosis/suite.yaml: calibration (null subjects: model-made
+    with nuisance, cases.py; generator-made, generated.py)'
+  seeds: 1000-9019
+  cases: 79
   quantile: 0.95
-  order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
-    0.050 (distribution-free), per statistic'
-  why: 'each threshold at the 95 % quantile of its null statistic: false-positive
-    rate <= 5 % + 5 % = 10 % (union bound), margin for the small suite'
+  why: 'each threshold at the 95 % quantile of its null statistic, the larger of the
+    two kinds'': false-positive rate <= 5 % + 5 % = 10 % (union bound) on each kind
+    of null'
   statistics: 'reduction: max(best single''s held-out RMS reduction, pair''s reduction
-    minus the best single''s) over candidates whose BIC improves; structure: the base''s
+    minus the best single''s) over every refitted candidate; structure: the base''s
     held-out RMS error over the span [% of peak]'
-  per_extension:
-    c: 3.6099935281940816
-    scale:
-      viscera: 0.06584313419820359
-      heel_pad_bottoming: 0.06584313419820359
-      heel_pad_hysteresis: 0.06584313419820359
-      torque_onset: 0.06584313419820359
-      arm_mass: 0.06584313419820359
-      cubic_coupling: 0.06584313419820359
-      plate_dynamics: 0.2440965285552092
-      pair: 0.06584313419820359
-    floor: 0.06584313419820359
-    order_statistic: 'the 57-th smallest of 59: exceeded by a new null with probability
-      0.050'
-    method: "s_X, the extension's own null scale: the 75 % quantile of its accepted-able\
-      \ null reductions\n    max(D_X, 0) (0 where it was not refitted or its BIC did\
-      \ not improve), floored at the median\n    |D| of every null refit (an extension\
-      \ the nulls never move gets the suite's typical spread);\n    c: the distribution-free\
-      \ 95 % order statistic of the studentised maximum max_X D_X / s_X over\n   \
-      \ the nulls, so that the rule with every tau_X keeps a new null below all of\
-      \ them with\n    probability >= 95 %."
+  per_extension_method: "s_X, the extension's own null scale: the 75 % quantile of\
+    \ its null reductions max(D_X, 0) (0\n    where it was not refitted), floored\
+    \ at the median |D| of every null refit (an extension the nulls never move gets\
+    \ the suite's typical spread);\n    c: the distribution-free 95 % order statistic\
+    \ of the studentised maximum max_X D_X / s_X over\n    the nulls, so that the\
+    \ rule with every tau_X keeps a new null below all of them with\n    probability\
+    \ >= 95 %."
+  kinds:
+    'null':
+      what: model-made (the model's own output with nuisance, cases.py)
+      cases: 59
+      seeds: 1000-1058
+      order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
+        0.050 (distribution-free), per statistic'
+      reduction_threshold: 0.5809363321989564
+      structure_threshold_percent: 1.1798041548245353
+      reduction_thresholds:
+        viscera: 0.24165760134919997
+        heel_pad_bottoming: 0.24165760134919997
+        heel_pad_hysteresis: 0.3085544040722286
+        torque_onset: 0.24165760134919997
+        arm_mass: 0.24165760134919997
+        cubic_coupling: 0.24165760134919997
+        plate_dynamics: 0.7870168511937286
+        pair: 0.24165760134919997
+      per_extension:
+        c: 3.9445413870327903
+        scale:
+          viscera: 0.06126380170420331
+          heel_pad_bottoming: 0.06126380170420331
+          heel_pad_hysteresis: 0.07822313769772182
+          torque_onset: 0.06126380170420331
+          arm_mass: 0.06126380170420331
+          cubic_coupling: 0.06126380170420331
+          plate_dynamics: 0.19952049528012372
+          pair: 0.06126380170420331
+        floor: 0.06126380170420331
+        order_statistic: 'the 57-th smallest of 59: exceeded by a new null with probability
+          0.050'
+    generator_null:
+      what: generator-made (pipeline.synthetic's files through the workflow's adapters,
+        generated.py)
+      cases: 20
+      seeds: 9000-9019
+      order_statistic: 'the 20-th smallest of 20: a new null exceeds it with probability
+        0.048 (distribution-free), per statistic'
+      reduction_threshold: 0.14670679090119632
+      structure_threshold_percent: 1.4744123816258012
+      reduction_thresholds:
+        viscera: 0.1624806116129386
+        heel_pad_bottoming: 0.10569247900465562
+        heel_pad_hysteresis: 0.1373670290416499
+        torque_onset: 0.10569247900465562
+        arm_mass: 0.10569247900465562
+        cubic_coupling: 0.10569247900465562
+        plate_dynamics: 0.10569247900465562
+        pair: 0.14831818762751037
+      per_extension:
+        c: 2.357427851544243
+        scale:
+          viscera: 0.06892283532940574
+          heel_pad_bottoming: 0.04483381280806592
+          heel_pad_hysteresis: 0.0582698761922521
+          torque_onset: 0.04483381280806592
+          arm_mass: 0.04483381280806592
+          cubic_coupling: 0.04483381280806592
+          plate_dynamics: 0.04483381280806592
+          pair: 0.0629152606008086
+        floor: 0.04483381280806592
+        order_statistic: 'the 20-th smallest of 20: exceeded by a new null with probability
+          0.048'
   decision_uses: reduction_thresholds (per extension; reduction_threshold is the pooled
-    one, kept for comparison)
-  regenerate: python -m benchmarks.diagnosis.run calibration --out DIR && python -m
-    benchmarks.diagnosis.calibrate DIR --write
+    one, kept for comparison), structure_threshold_percent
+  regenerate: python -m benchmarks.diagnosis --subset calibration --recalibrate --out
+    DIR && python -m benchmarks.diagnosis.calibrate DIR --write
   null_values:
-  - name: C01
+  - name: cal-null-r01
     seed: 1000
-    d_star: 0.03401949658841452
-    best_single: 0.03401949658841452
-    pair_excess: -0.11003355157924177
-    structure: 0.5653717626042503
-  - name: C02
+    d_star: 0.0365886778324811
+    best_single: 0.0365886778324811
+    pair_excess: -0.11073775997185242
+    structure: 0.5661240543793409
+    kind: 'null'
+  - name: cal-null-r02
     seed: 1001
-    d_star: 0.05441528383056915
-    best_single: 0.05441528383056915
-    pair_excess: -0.08456497284183917
-    structure: 0.39977708091155373
-  - name: C03
+    d_star: 0.05114868595776878
+    best_single: 0.05114868595776878
+    pair_excess: -0.07938056759792578
+    structure: 0.3982880043842971
+    kind: 'null'
+  - name: cal-null-r03
     seed: 1002
-    d_star: 0.06832642628943575
-    best_single: 0.05267691706600097
-    pair_excess: 0.06832642628943575
-    structure: 0.31231424293654425
-  - name: C04
+    d_star: 0.06878133976018108
+    best_single: 0.04598370761581749
+    pair_excess: 0.06878133976018108
+    structure: 0.31078862967457477
+    kind: 'null'
+  - name: cal-null-r04
     seed: 1003
-    d_star: 0.061272890025081406
-    best_single: 0.061272890025081406
-    pair_excess: 0.012351944759497413
-    structure: 0.46028625626132896
-  - name: C05
+    d_star: 0.06125640958406031
+    best_single: 0.06125640958406031
+    pair_excess: 0.01219066376136535
+    structure: 0.4599214894718959
+    kind: 'null'
+  - name: cal-null-r05
     seed: 1004
-    d_star: 0.06092891510703613
-    best_single: 0.06092891510703613
-    pair_excess: 0.0501405202096078
-    structure: 0.5257331522702252
-  - name: C06
+    d_star: 0.060857365368864214
+    best_single: 0.060857365368864214
+    pair_excess: 0.04988181207751763
+    structure: 0.5256324792488292
+    kind: 'null'
+  - name: cal-null-r06
     seed: 1005
-    d_star: 0.22190899815030718
-    best_single: 0.22190899815030718
+    d_star: 0.21639122985824288
+    best_single: 0.21639122985824288
     pair_excess: 0.0
-    structure: 0.39808783765202493
-  - name: C07
+    structure: 0.395802358269009
+    kind: 'null'
+  - name: cal-null-r07
     seed: 1006
-    d_star: 0.17959329099072274
-    best_single: 0.17959329099072274
-    pair_excess: 0.09901529439957946
-    structure: 0.588827819999859
-  - name: C08
+    d_star: 0.18317247228670686
+    best_single: 0.18317247228670686
+    pair_excess: 0.0998823113454691
+    structure: 0.5914735146527133
+    kind: 'null'
+  - name: cal-null-r08
     seed: 1007
-    d_star: 0.016038288993663774
-    best_single: 0.007688604558390044
-    pair_excess: 0.016038288993663774
-    structure: 0.42912369810933415
-  - name: C09
+    d_star: 0.014106453339982283
+    best_single: 0.010749731457501133
+    pair_excess: 0.014106453339982283
+    structure: 0.42936667319680144
+    kind: 'null'
+  - name: cal-null-r09
     seed: 1008
-    d_star: 0.2800714416606648
-    best_single: 0.2800714416606648
-    pair_excess: 0.033843872968663535
-    structure: 1.3555123787616186
-  - name: C10
+    d_star: 0.23121004347480123
+    best_single: 0.23121004347480123
+    pair_excess: 0.045749587395249036
+    structure: 1.3554204047028418
+    kind: 'null'
+  - name: cal-null-r10
     seed: 1009
-    d_star: 0.3508472144239143
-    best_single: 0.3508472144239143
-    pair_excess: -0.03183316650102985
-    structure: 0.40327573568342234
-  - name: C11
+    d_star: 0.350529479191068
+    best_single: 0.350529479191068
+    pair_excess: -0.032249029287570674
+    structure: 0.40320052156027103
+    kind: 'null'
+  - name: cal-null-r11
     seed: 1010
-    d_star: 0.23116004030591408
-    best_single: 0.23116004030591408
-    pair_excess: -0.04079422002881694
-    structure: 1.2017938055751256
-  - name: C12
+    d_star: 0.23565497757967968
+    best_single: 0.23565497757967968
+    pair_excess: -0.005135620343184932
+    structure: 1.2055381272231924
+    kind: 'null'
+  - name: cal-null-r12
     seed: 1011
-    d_star: 0.4767366104541003
-    best_single: 0.4767366104541003
-    pair_excess: -0.25578654146449964
-    structure: 0.35767989572740355
-  - name: C13
+    d_star: 0.4768653354588026
+    best_single: 0.4768653354588026
+    pair_excess: -0.004108032202026712
+    structure: 0.358219627830044
+    kind: 'null'
+  - name: cal-null-r13
     seed: 1012
-    d_star: 0.2421179921055695
-    best_single: 0.2421179921055695
-    pair_excess: -0.05453840304087487
-    structure: 0.5901722074588044
-  - name: C14
+    d_star: 0.24275697899433857
+    best_single: 0.24275697899433857
+    pair_excess: -0.034245471472324485
+    structure: 0.5903598062557552
+    kind: 'null'
+  - name: cal-null-r14
     seed: 1013
-    d_star: 0.2513855764189319
-    best_single: 0.2513855764189319
-    pair_excess: -0.014784999506722407
-    structure: 0.30279966611370157
-  - name: C15
+    d_star: 0.2435473769198998
+    best_single: 0.2435473769198998
+    pair_excess: 0.012112465720505061
+    structure: 0.3025338205767421
+    kind: 'null'
+  - name: cal-null-r15
     seed: 1014
-    d_star: 0.4268817914298979
-    best_single: 0.4268817914298979
-    pair_excess: 0.017813822477370733
-    structure: 0.7461470604981418
-  - name: C16
+    d_star: 0.42614784041243825
+    best_single: 0.42614784041243825
+    pair_excess: 0.016801695895046875
+    structure: 0.7450869866630098
+    kind: 'null'
+  - name: cal-null-r16
     seed: 1015
-    d_star: 0.07409825726648223
-    best_single: 0.07409825726648223
-    pair_excess: -0.08369300501238397
-    structure: 0.3906061366779944
-  - name: C17
+    d_star: 0.061271193824346315
+    best_single: 0.061271193824346315
+    pair_excess: -0.06295095208001322
+    structure: 0.3910928276938092
+    kind: 'null'
+  - name: cal-null-r17
     seed: 1016
-    d_star: 0.07632410492256081
-    best_single: 0.07632410492256081
-    pair_excess: 0.0
-    structure: 0.24909391749759546
-  - name: C18
+    d_star: 0.0768398841656216
+    best_single: 0.0768398841656216
+    pair_excess: -0.2034366421834758
+    structure: 0.24917931420836587
+    kind: 'null'
+  - name: cal-null-r18
     seed: 1017
-    d_star: 0.11494071432043262
-    best_single: 0.11494071432043262
-    pair_excess: -0.2501342479272064
-    structure: 0.8772395049623666
-  - name: C19
+    d_star: 0.10942243910016669
+    best_single: 0.10942243910016669
+    pair_excess: 0.022133720331545814
+    structure: 0.8702685383111466
+    kind: 'null'
+  - name: cal-null-r19
     seed: 1018
-    d_star: 0.09532951592828098
-    best_single: 0.09532951592828098
-    pair_excess: 0.06970307536015585
-    structure: 0.5885824936048499
-  - name: C20
+    d_star: 0.09572981466873753
+    best_single: 0.09572981466873753
+    pair_excess: 0.0717370222715914
+    structure: 0.5888449676501406
+    kind: 'null'
+  - name: cal-null-r20
     seed: 1019
-    d_star: 0.03466727866633279
-    best_single: 0.03466727866633279
-    pair_excess: -0.03871978506352447
-    structure: 0.23340498373342605
-  - name: C21
+    d_star: 0.0338773742080648
+    best_single: 0.0338773742080648
+    pair_excess: -0.07503319172915368
+    structure: 0.2334373425322753
+    kind: 'null'
+  - name: cal-null-r21
     seed: 1020
-    d_star: 0.3084704856503119
-    best_single: 0.3084704856503119
-    pair_excess: 0.04009164041358404
-    structure: 0.9308005780952282
-  - name: C22
+    d_star: 0.30473608953988385
+    best_single: 0.30473608953988385
+    pair_excess: 0.05730953267280425
+    structure: 0.9260911962342893
+    kind: 'null'
+  - name: cal-null-r22
     seed: 1021
-    d_star: 0.07790710594080685
-    best_single: 0.07790710594080685
-    pair_excess: -0.15602550820280026
-    structure: 0.87048476840371
-  - name: C23
+    d_star: 0.09248080940535697
+    best_single: 0.09248080940535697
+    pair_excess: -0.16698811418271708
+    structure: 0.873387320513003
+    kind: 'null'
+  - name: cal-null-r23
     seed: 1022
-    d_star: 0.04355634624814542
-    best_single: 0.04355634624814542
-    pair_excess: 0.018295795332834208
-    structure: 0.339910180612363
-  - name: C24
+    d_star: 0.043548013212038716
+    best_single: 0.043548013212038716
+    pair_excess: 0.017784793784835107
+    structure: 0.3401735046235782
+    kind: 'null'
+  - name: cal-null-r24
     seed: 1023
     d_star: 0.0
-    best_single: -0.030345134288542575
-    pair_excess: -0.013959277772697343
-    structure: 0.512819766531674
-  - name: C25
+    best_single: -0.025444941153893286
+    pair_excess: -0.01462535311368085
+    structure: 0.5108798467584305
+    kind: 'null'
+  - name: cal-null-r25
     seed: 1024
-    d_star: 0.03738465742439834
-    best_single: 0.03738465742439834
-    pair_excess: 0.0
-    structure: 0.2793222817764379
-  - name: C26
+    d_star: 0.03683905467558768
+    best_single: 0.03683905467558768
+    pair_excess: -0.1968715605857787
+    structure: 0.27932501487539174
+    kind: 'null'
+  - name: cal-null-r26
     seed: 1025
-    d_star: 0.17168928577672382
-    best_single: 0.17168928577672382
-    pair_excess: 0.03065955234970108
-    structure: 0.6113076589315544
-  - name: C27
+    d_star: 0.158612046045994
+    best_single: 0.158612046045994
+    pair_excess: 0.049070150468892626
+    structure: 0.6109631397653239
+    kind: 'null'
+  - name: cal-null-r27
     seed: 1026
-    d_star: 0.15213828938287277
-    best_single: 0.15213828938287277
-    pair_excess: -0.14815012811573203
-    structure: 0.3263907657872993
-  - name: C28
+    d_star: 0.1535050223537534
+    best_single: 0.1535050223537534
+    pair_excess: -0.1498335445006802
+    structure: 0.326253051288788
+    kind: 'null'
+  - name: cal-null-r28
     seed: 1027
-    d_star: 0.41013398729451056
-    best_single: 0.41013398729451056
-    pair_excess: 0.17505003168889888
-    structure: 0.5964705710559817
-  - name: C29
+    d_star: 0.44874442680125703
+    best_single: 0.13600747309378414
+    pair_excess: 0.44874442680125703
+    structure: 0.5959270170453908
+    kind: 'null'
+  - name: cal-null-r29
     seed: 1028
-    d_star: 0.5811710949176201
-    best_single: 0.5811710949176201
-    pair_excess: -0.08373382285945485
-    structure: 0.5530254990353767
-  - name: C30
+    d_star: 0.5809363321989564
+    best_single: 0.5809363321989564
+    pair_excess: -0.08322924542696597
+    structure: 0.5527723436727289
+    kind: 'null'
+  - name: cal-null-r30
     seed: 1029
-    d_star: 0.5475053417973409
-    best_single: 0.5475053417973409
-    pair_excess: 0.0004954405728428979
-    structure: 0.4480001014558556
-  - name: C31
+    d_star: 0.5537736814187693
+    best_single: 0.5537736814187693
+    pair_excess: -0.0029588585562853043
+    structure: 0.4479889883129834
+    kind: 'null'
+  - name: cal-null-r31
     seed: 1030
-    d_star: 0.022215962284691804
-    best_single: 0.022215962284691804
-    pair_excess: -0.011753444681668168
-    structure: 0.417327121008154
-  - name: C32
+    d_star: 0.018764730227691206
+    best_single: 0.018764730227691206
+    pair_excess: -0.008936948578523563
+    structure: 0.41663200411144297
+    kind: 'null'
+  - name: cal-null-r32
     seed: 1031
-    d_star: 0.7030745711649526
-    best_single: 0.7030745711649526
-    pair_excess: -0.2043575867137809
-    structure: 1.0299975954311433
-  - name: C33
+    d_star: 0.7007485534190004
+    best_single: 0.7007485534190004
+    pair_excess: -0.2065654346271507
+    structure: 1.0292115370946264
+    kind: 'null'
+  - name: cal-null-r33
     seed: 1032
-    d_star: 0.0028053829396005314
-    best_single: 0.0028053829396005314
-    pair_excess: -0.01338857209216393
-    structure: 0.9612676255821975
-  - name: C34
+    d_star: 0.0020536357963473195
+    best_single: 0.0020536357963473195
+    pair_excess: -0.013853646537122954
+    structure: 0.9606291614940324
+    kind: 'null'
+  - name: cal-null-r34
     seed: 1033
-    d_star: 0.14793653426000442
-    best_single: 0.14793653426000442
-    pair_excess: 0.08590661382079767
-    structure: 0.3882941919663064
-  - name: C35
+    d_star: 0.14901409087003492
+    best_single: 0.14901409087003492
+    pair_excess: 0.08539075997839474
+    structure: 0.3885273034939821
+    kind: 'null'
+  - name: cal-null-r35
     seed: 1034
-    d_star: 0.07521756448818251
-    best_single: 0.07521756448818251
-    pair_excess: -0.03790107065036885
-    structure: 0.3671034715652714
-  - name: C36
+    d_star: 0.07595676309552613
+    best_single: 0.07595676309552613
+    pair_excess: -0.03789667935313823
+    structure: 0.36712378539383156
+    kind: 'null'
+  - name: cal-null-r36
     seed: 1035
-    d_star: 0.17350073273396194
-    best_single: 0.17350073273396194
-    pair_excess: 0.0
-    structure: 0.46962386765604214
-  - name: C37
+    d_star: 0.17387990079140325
+    best_single: 0.17387990079140325
+    pair_excess: -0.2089888499025906
+    structure: 0.46924679765798594
+    kind: 'null'
+  - name: cal-null-r37
     seed: 1036
-    d_star: 0.09193011005394613
-    best_single: 0.009551691696467857
-    pair_excess: 0.09193011005394613
-    structure: 0.4977590565170781
-  - name: C38
+    d_star: 0.08454324915528677
+    best_single: 0.017135968197906526
+    pair_excess: 0.08454324915528677
+    structure: 0.49702033423415537
+    kind: 'null'
+  - name: cal-null-r38
     seed: 1037
-    d_star: 0.7848153934646532
-    best_single: 0.7848153934646532
-    pair_excess: 0.0035043304813510145
-    structure: 1.1798836376864177
-  - name: C39
+    d_star: 0.7870168511937286
+    best_single: 0.7870168511937286
+    pair_excess: 0.0012300394259804337
+    structure: 1.1798041548245353
+    kind: 'null'
+  - name: cal-null-r39
     seed: 1038
-    d_star: 0.16828306306426688
-    best_single: 0.16828306306426688
-    pair_excess: 0.004500929526033315
-    structure: 0.27130994721817037
-  - name: C40
+    d_star: 0.1678309470854462
+    best_single: 0.1678309470854462
+    pair_excess: 0.0050927427582435625
+    structure: 0.27130996557417275
+    kind: 'null'
+  - name: cal-null-r40
     seed: 1039
-    d_star: 0.04107601034618458
-    best_single: 0.04107601034618458
-    pair_excess: -0.07748464981496628
-    structure: 0.6352503146918342
-  - name: C41
+    d_star: 0.03875849004855747
+    best_single: 0.03875849004855747
+    pair_excess: -0.07628880480805
+    structure: 0.6346507989414865
+    kind: 'null'
+  - name: cal-null-r41
     seed: 1040
-    d_star: 0.4314787824892574
-    best_single: 0.4314787824892574
-    pair_excess: 0.05679880140416638
-    structure: 0.5852607817513771
-  - name: C42
+    d_star: 0.4315654028094422
+    best_single: 0.4315654028094422
+    pair_excess: 0.05702422044095368
+    structure: 0.58531984347549
+    kind: 'null'
+  - name: cal-null-r42
     seed: 1041
-    d_star: 0.10488684123235759
-    best_single: 0.10488684123235759
-    pair_excess: 0.05053481908651336
-    structure: 0.24242573741641596
-  - name: C43
+    d_star: 0.10435490481578036
+    best_single: 0.10435490481578036
+    pair_excess: 0.050896387219062866
+    structure: 0.24229003750130973
+    kind: 'null'
+  - name: cal-null-r43
     seed: 1042
-    d_star: 0.5222973543582329
-    best_single: 0.5222973543582329
-    pair_excess: -0.0020685867386432966
-    structure: 0.7227301772821682
-  - name: C44
+    d_star: 0.52748598310374
+    best_single: 0.52748598310374
+    pair_excess: -0.0019083348157111768
+    structure: 0.7229709828588385
+    kind: 'null'
+  - name: cal-null-r44
     seed: 1043
-    d_star: 0.03705469797328964
-    best_single: 0.03705469797328964
-    pair_excess: 0.0
-    structure: 0.468929899759189
-  - name: C45
+    d_star: 0.041185333870006
+    best_single: 0.041185333870006
+    pair_excess: 0.008707102328182947
+    structure: 0.47058636287482675
+    kind: 'null'
+  - name: cal-null-r45
     seed: 1044
-    d_star: 0.0
-    best_single: 0.0
-    pair_excess: 0.0
-    structure: 0.9410191143120478
-  - name: C46
+    d_star: 0.19020340669085534
+    best_single: 0.19020340669085534
+    pair_excess: 0.02076635778538638
+    structure: 0.9410278918427117
+    kind: 'null'
+  - name: cal-null-r46
     seed: 1045
-    d_star: 0.13285478504857706
-    best_single: 0.13285478504857706
-    pair_excess: -0.08990450726849863
-    structure: 0.4884611645681091
-  - name: C47
+    d_star: 0.1326327334785523
+    best_single: 0.1326327334785523
+    pair_excess: -0.08929281253842958
+    structure: 0.488574575242603
+    kind: 'null'
+  - name: cal-null-r47
     seed: 1046
-    d_star: 0.07079481624681838
-    best_single: 0.07079481624681838
-    pair_excess: -0.017384829718175454
-    structure: 0.5105099043199234
-  - name: C48
+    d_star: 0.07737454549624967
+    best_single: 0.07737454549624967
+    pair_excess: -0.021792836938876792
+    structure: 0.5130757200995515
+    kind: 'null'
+  - name: cal-null-r48
     seed: 1047
-    d_star: 0.23769328833152936
-    best_single: 0.23769328833152936
-    pair_excess: 0.0053888779280311105
-    structure: 1.035267498047573
-  - name: C49
+    d_star: 0.24883811071873885
+    best_single: 0.24883811071873885
+    pair_excess: -0.005465425251738321
+    structure: 1.0366686152580746
+    kind: 'null'
+  - name: cal-null-r49
     seed: 1048
-    d_star: 0.5777524502763591
-    best_single: 0.5777524502763591
-    pair_excess: -0.009303541125421644
-    structure: 0.5742440951674523
-  - name: C50
+    d_star: 0.5715966445590065
+    best_single: 0.5715966445590065
+    pair_excess: 0.0028307829789360195
+    structure: 0.5745995375793083
+    kind: 'null'
+  - name: cal-null-r50
     seed: 1049
-    d_star: 0.14041868529027757
-    best_single: 0.14041868529027757
-    pair_excess: 0.032477442464997064
-    structure: 0.1732149128324056
-  - name: C51
+    d_star: 0.12611037649684043
+    best_single: 0.12611037649684043
+    pair_excess: 0.07002721209423457
+    structure: 0.17554071417629502
+    kind: 'null'
+  - name: cal-null-r51
     seed: 1050
-    d_star: 0.3693189010095823
-    best_single: 0.3693189010095823
-    pair_excess: 0.10383042472451764
-    structure: 0.7674255276462089
-  - name: C52
+    d_star: 0.3659515107907366
+    best_single: 0.3659515107907366
+    pair_excess: 0.03728366030293728
+    structure: 0.7675193137859894
+    kind: 'null'
+  - name: cal-null-r52
     seed: 1051
     d_star: 0.0
-    best_single: -0.006337592799235736
-    pair_excess: -0.029971868330380236
-    structure: 0.26890681046446513
-  - name: C53
+    best_single: -0.003762747583605286
+    pair_excess: -0.028734737436105773
+    structure: 0.26971178578537236
+    kind: 'null'
+  - name: cal-null-r53
     seed: 1052
-    d_star: 0.030699772852738505
-    best_single: -0.04781266283772578
-    pair_excess: 0.030699772852738505
-    structure: 0.20288460384925353
-  - name: C54
+    d_star: 0.0
+    best_single: -0.04606754517598621
+    pair_excess: -0.042617475895711854
+    structure: 0.20295283370889397
+    kind: 'null'
+  - name: cal-null-r54
     seed: 1053
     d_star: 0.0
-    best_single: -0.12490494612413139
-    pair_excess: 0.0
-    structure: 0.7509113474661326
-  - name: C55
+    best_single: -0.0054900532028014926
+    pair_excess: -0.03512261949061091
+    structure: 0.7516690347108566
+    kind: 'null'
+  - name: cal-null-r55
     seed: 1054
-    d_star: 0.126019777116274
-    best_single: 0.126019777116274
-    pair_excess: 0.024889749401616923
-    structure: 0.18748567177929554
-  - name: C56
+    d_star: 0.13532611887117207
+    best_single: 0.13532611887117207
+    pair_excess: 0.02715525584909939
+    structure: 0.18950299746454025
+    kind: 'null'
+  - name: cal-null-r56
     seed: 1055
-    d_star: 0.04791458179997532
-    best_single: 0.04791458179997532
-    pair_excess: 0.0026613687186510804
-    structure: 0.25097165938883365
-  - name: C57
+    d_star: 0.04857733136380815
+    best_single: 0.04857733136380815
+    pair_excess: 0.0034458193163849904
+    structure: 0.2510462484025877
+    kind: 'null'
+  - name: cal-null-r57
     seed: 1056
-    d_star: 0.009400702525902416
-    best_single: 0.009400702525902416
-    pair_excess: 0.0
-    structure: 0.4533849985662962
-  - name: C58
+    d_star: 0.013522766026148436
+    best_single: 0.013522766026148436
+    pair_excess: -0.03703083837389698
+    structure: 0.4540860183798225
+    kind: 'null'
+  - name: cal-null-r58
     seed: 1057
-    d_star: 0.06682444872474091
-    best_single: 0.06682444872474091
-    pair_excess: 0.03674242016265172
-    structure: 0.46558576712910793
-  - name: C59
+    d_star: 0.06655219178574978
+    best_single: 0.06655219178574978
+    pair_excess: 0.036480910382425624
+    structure: 0.46576695194728335
+    kind: 'null'
+  - name: cal-null-r59
     seed: 1058
-    d_star: 0.10742277196160854
-    best_single: 0.10742277196160854
-    pair_excess: -0.18766265233423285
-    structure: 0.4836299482435902
+    d_star: 0.10661560152440053
+    best_single: 0.10661560152440053
+    pair_excess: -0.1580201729285785
+    structure: 0.4839752875554591
+    kind: 'null'
+  - name: cal-gnull-r01
+    seed: 9000
+    d_star: 0.10569247900465562
+    best_single: 0.10569247900465562
+    pair_excess: 0.0035885496872534173
+    structure: 0.9912482695739838
+    kind: generator_null
+  - name: cal-gnull-r02
+    seed: 9001
+    d_star: 0.06623446811570977
+    best_single: 0.06623446811570977
+    pair_excess: 0.04209916067514996
+    structure: 1.1573792243205268
+    kind: generator_null
+  - name: cal-gnull-r03
+    seed: 9002
+    d_star: 0.0502022483942286
+    best_single: 0.0502022483942286
+    pair_excess: 0.04368931683890798
+    structure: 1.152853307556614
+    kind: generator_null
+  - name: cal-gnull-r04
+    seed: 9003
+    d_star: 0.08088426497594081
+    best_single: 0.08088426497594081
+    pair_excess: 0.06667953490653944
+    structure: 1.1128584139957773
+    kind: generator_null
+  - name: cal-gnull-r05
+    seed: 9004
+    d_star: 0.05561501221776621
+    best_single: 0.05561501221776621
+    pair_excess: 0.004957469606352127
+    structure: 1.0389173134399592
+    kind: generator_null
+  - name: cal-gnull-r06
+    seed: 9005
+    d_star: 0.04052715140007923
+    best_single: 0.01923260366032753
+    pair_excess: 0.04052715140007923
+    structure: 0.8107699619843005
+    kind: generator_null
+  - name: cal-gnull-r07
+    seed: 9006
+    d_star: 0.04230181591115678
+    best_single: 0.04230181591115678
+    pair_excess: -0.008289719152211994
+    structure: 1.053874336843073
+    kind: generator_null
+  - name: cal-gnull-r08
+    seed: 9007
+    d_star: 0.06697450093294055
+    best_single: 0.06697450093294055
+    pair_excess: -0.0117245822189882
+    structure: 1.4744123816258012
+    kind: generator_null
+  - name: cal-gnull-r09
+    seed: 9008
+    d_star: 0.07796914935462107
+    best_single: 0.04034131496737314
+    pair_excess: 0.07796914935462107
+    structure: 0.9227539914298517
+    kind: generator_null
+  - name: cal-gnull-r10
+    seed: 9009
+    d_star: 0.12279358803543561
+    best_single: 0.12279358803543561
+    pair_excess: 0.06668943513810666
+    structure: 1.1265438603125926
+    kind: generator_null
+  - name: cal-gnull-r11
+    seed: 9010
+    d_star: 0.14670679090119632
+    best_single: 0.14670679090119632
+    pair_excess: 0.04886836516804538
+    structure: 1.054207433254203
+    kind: generator_null
+  - name: cal-gnull-r12
+    seed: 9011
+    d_star: 0.03620078411623873
+    best_single: 0.0318070093320979
+    pair_excess: 0.03620078411623873
+    structure: 0.9665874653206754
+    kind: generator_null
+  - name: cal-gnull-r13
+    seed: 9012
+    d_star: 0.09534755298502096
+    best_single: 0.09534755298502096
+    pair_excess: 0.01382228852240952
+    structure: 1.1060010237273195
+    kind: generator_null
+  - name: cal-gnull-r14
+    seed: 9013
+    d_star: 0.12376565128223971
+    best_single: 0.12376565128223971
+    pair_excess: 0.06166050249889832
+    structure: 1.4068386166943343
+    kind: generator_null
+  - name: cal-gnull-r15
+    seed: 9014
+    d_star: 0.04357255935299631
+    best_single: 0.04357255935299631
+    pair_excess: 0.027550148112521433
+    structure: 1.4318553843492146
+    kind: generator_null
+  - name: cal-gnull-r16
+    seed: 9015
+    d_star: 0.060531627081116035
+    best_single: 0.05411745663854772
+    pair_excess: 0.060531627081116035
+    structure: 1.045644697892013
+    kind: generator_null
+  - name: cal-gnull-r17
+    seed: 9016
+    d_star: 0.09707918628589784
+    best_single: 0.07476783851880131
+    pair_excess: 0.09707918628589784
+    structure: 1.0754704438315725
+    kind: generator_null
+  - name: cal-gnull-r18
+    seed: 9017
+    d_star: 0.09500893484272688
+    best_single: 0.09500893484272688
+    pair_excess: 0.024883956541883245
+    structure: 1.010786163192218
+    kind: generator_null
+  - name: cal-gnull-r19
+    seed: 9018
+    d_star: 0.08857370138186371
+    best_single: 0.08857370138186371
+    pair_excess: 0.05344506267970828
+    structure: 1.1253080307902272
+    kind: generator_null
+  - name: cal-gnull-r20
+    seed: 9019
+    d_star: 0.07066492391058543
+    best_single: 0.026050065693213553
+    pair_excess: 0.07066492391058543
+    structure: 1.0803811768507257
+    kind: generator_null

@@ -8,27 +8,29 @@ trial's recorded peak, averaged over the held-out trials):
   candidate): how far the fit is from the recording, beyond its ordinary
   misfit when S exceeds the null subjects' level;
 * the information criterion with the misfit's own variance and effective
-  sample size, on the fit trials (training):
+  sample size, on the fit trials (training), reported beside each candidate:
       delta_IC = n_eff ln(RSS_candidate / RSS_base) + k ln(n_eff),
   n_eff = n / tau, tau the misfit's integrated autocorrelation time in
   samples (:func:`correlation_time`, from the base's held-out residuals: the
   base model's own error, on data it was not fitted to), k the parameters
   the candidate adds. The misfit, not the plate noise, is the error a model
-  of this kind makes: with the noise (25 times smaller) every candidate
-  passed, a true structure that explains 8 % as easily as one that explains
-  90 %; with n_eff a correlated residual of 241 samples counts as the dozen
-  independent ones it is.
+  of this kind makes (a BIC with the noise, 25 times smaller, passed every
+  candidate that lowered its training error at all); with n_eff a correlated
+  residual of 241 samples counts as the dozen independent ones it is. It is
+  not a gate: on the benchmark's development seeds, requiring delta_IC < 0
+  named 16 in-library cases of 72 right instead of 21 and left the null
+  false positives at 6 of 50 instead of 7 (docs/diagnosis.md).
 
 Rule:
 1. a candidate is *accepted* when D exceeds its reduction threshold (one per
    extension, calibrated on the nulls: extensions differ in how much of the
-   base's ordinary misfit they can take up) and delta_IC < 0;
+   base's ordinary misfit they can take up);
 2. the best accepted single extension (largest D over its threshold) is the
    finding. When what it leaves, S_after, exceeds the structure threshold,
    the pair is tried: considered only when one of its two singles reduces the
    error by at least half its threshold (a pair of extensions that do nothing
    alone is flexibility, not evidence), it is the finding when it beats the
-   best single's D by the pair threshold, delta_IC < 0 and it leaves S_after
+   best single's D by the pair threshold and it leaves S_after
    within the threshold; otherwise the single stays the finding, with the
    structure it leaves reported (``remaining_structure``): something else
    may be missing as well;
@@ -99,19 +101,15 @@ def threshold_of(candidate: dict, reduction_threshold) -> float:
     return float(reduction_threshold[key])
 
 
-def improves_ic(candidate: dict, base: dict) -> bool:
-    return delta_ic(candidate, base) < 0
+def accepted(candidate: dict, *, reduction_threshold) -> bool:
+    return candidate["reduction"] > threshold_of(candidate, reduction_threshold)
 
 
-def accepted(candidate: dict, base: dict, *, reduction_threshold) -> bool:
-    return candidate["reduction"] > threshold_of(candidate, reduction_threshold) and improves_ic(candidate, base)
-
-
-def _pair_explains(pair, base, best_single: float, best_margin: float, *, reduction_threshold,
+def _pair_explains(pair, best_single: float, best_margin: float, *, reduction_threshold,
                    structure_threshold: float) -> bool:
     return (pair is not None and best_margin > 0.5
             and pair["reduction"] - best_single > threshold_of(pair, reduction_threshold)
-            and improves_ic(pair, base) and pair["structure_after"] <= structure_threshold)
+            and pair["structure_after"] <= structure_threshold)
 
 
 def decide(base: dict, singles: list, pair: dict | None, /, *, reduction_threshold,
@@ -119,15 +117,14 @@ def decide(base: dict, singles: list, pair: dict | None, /, *, reduction_thresho
     """{"verdict", "chosen" (candidate or None), "remaining_structure"
     (bool: the finding leaves more than the ordinary misfit), "reason"}.
 
-    base: {"structure", "bic", "series"}; singles, pair: {"names", "reduction", "structure_after",
-    "bic", "k_added"}; reduction_threshold: a number, or {extension name: threshold, "pair":
+    base: {"structure"}; singles, pair: {"names", "reduction", "structure_after"}; reduction_threshold: a number, or {extension name: threshold, "pair":
     threshold}. Candidates compete by their reduction over their own threshold."""
     margin = lambda c: c["reduction"] / threshold_of(c, reduction_threshold)      # noqa: E731
-    ok = sorted([c for c in singles if accepted(c, base, reduction_threshold=reduction_threshold)],
+    ok = sorted([c for c in singles if accepted(c, reduction_threshold=reduction_threshold)],
                 key=lambda c: -margin(c))
     best_single = max((c["reduction"] for c in singles), default=0.0)
     best_margin = max((margin(c) for c in singles), default=0.0)
-    pair_explains = _pair_explains(pair, base, best_single, best_margin, reduction_threshold=reduction_threshold,
+    pair_explains = _pair_explains(pair, best_single, best_margin, reduction_threshold=reduction_threshold,
                                    structure_threshold=structure_threshold)
     if ok and ok[0]["structure_after"] <= structure_threshold:
         return {"verdict": "extension_found", "chosen": ok[0], "remaining_structure": False,

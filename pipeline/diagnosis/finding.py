@@ -103,9 +103,9 @@ def finding(verdict: dict, mismatch: dict, base: dict, *, thresholds: dict) -> s
             verb = "reduce" if len(c["names"]) > 1 else "reduces"
         text = (f"{where} {names} {verb} it: held-out RMS error over 0-{1000 * mismatch['span_s']:.0f} ms falls from "
                 f"{base['rms_percent']:.1f} % to {c['rms_percent']:.1f} % of the peak (40-100 ms: "
-                f"{base['rms_late_percent']:.1f} % to {c['rms_late_percent']:.1f} %), the information criterion "
-                f"(misfit variance, effective sample size) improves by {-c['delta_ic']:.1f}, and the peak GRF error "
-                f"falls from {abs(base['peak_percent']):.1f} % to {abs(c['peak_percent']):.1f} %.")
+                f"{base['rms_late_percent']:.1f} % to {c['rms_late_percent']:.1f} %), the peak GRF error from "
+                f"{abs(base['peak_percent']):.1f} % to {abs(c['peak_percent']):.1f} %, and the information criterion "
+                f"(misfit variance, effective sample size) changes by {c['delta_ic']:+.1f} (negative: better).")
         if verdict.get("remaining_structure"):
             text += (f" What it leaves ({c['rms_percent']:.1f} %) is still above the ordinary misfit "
                      f"({thresholds['structure_threshold_percent']:.1f} % RMS, calibrated on null subjects): something "

@@ -223,7 +223,7 @@ def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_
 
 
 def explains(candidate: dict, ranking: dict, thresholds: dict) -> bool:
-    return (decision.accepted(candidate, ranking["base"], reduction_threshold=decision.reduction_thresholds(thresholds))
+    return (decision.accepted(candidate, reduction_threshold=decision.reduction_thresholds(thresholds))
             and candidate["structure_after"] <= thresholds["structure_threshold_percent"])
 
 

@@ -56,7 +56,7 @@ def location_rows(locations: dict) -> list:
 def candidate_rows(diagnosis: dict) -> list:
     """Every refitted candidate: held-out RMS after [% of peak], its reduction against its own
     calibrated threshold [%], the change of the misfit information criterion (decide.delta_ic,
-    stored beside each candidate), and whether it passes both tests."""
+    stored beside each candidate; reported, not a test), and whether it is accepted."""
     details = diagnosis.get("details", {})
     limits = reduction_thresholds(details["thresholds"]) if details.get("thresholds") else None
     shares = {r["name"]: r.get("score") for r in details.get("ranked", [])}
@@ -67,7 +67,7 @@ def candidate_rows(diagnosis: dict) -> list:
         names = c["names"]
         threshold = threshold_of(c, limits) if limits is not None else None
         change = c.get("delta_ic")
-        passes = threshold is not None and change is not None and c["reduction"] > threshold and change < 0
+        passes = threshold is not None and c["reduction"] > threshold
         rows.append([" + ".join(names), fmt.num(shares.get(names[0]) if len(names) == 1 else None, 2),
                      fmt.num(c["rms_percent"], 2), fmt.num(100 * c["reduction"], 0),
                      fmt.num(None if threshold is None else 100 * threshold, 0), fmt.num(change, 1),
@@ -140,9 +140,10 @@ def _diagnosis(doc, diagnosis: dict, figure) -> None:
                    "held-out RMS after (% of peak)", "reduction (%)", "threshold (%)", "change of IC",
                    "accepted"], rows, title="Candidates refitted", size_pt=6.5,
                   note="An extension is accepted when its held-out reduction exceeds its own threshold, calibrated "
-                       "on null subjects with nuisance (docs/diagnosis.md; false-positive rate at most 10 %), and "
-                       "the information criterion improves (negative change; the misfit's own variance and "
-                       "effective sample size, n_eff ln(RSS ratio) + k ln n_eff). A threshold of 100 % or more "
+                       "on null subjects, model-made with nuisance and generator-made (docs/diagnosis.md; "
+                       "false-positive rate at most 10 %). The change of the information criterion (the misfit's "
+                       "own variance and effective sample size, n_eff ln(RSS ratio) + k ln n_eff on the fitted "
+                       "landing; negative: better) is reported beside it, not a test. A threshold of 100 % or more "
                        "cannot be passed: that extension is not distinguishable from the base model's ordinary "
                        "misfit.")
     found = parameter_rows(diagnosis.get("extension_parameters"))
