@@ -19,10 +19,12 @@ ranges:
   calibration: {seeds_from: 1000}
   development: {seeds_from: 20000}
   final: {seeds_from: 70000}
-# The commit whose method the final range measures (the baseline: today's diagnosis, unchanged in
-# pipeline/diagnosis/ since the benchmark became an instrument but for the coarse-force-rate weights,
-# which leave 1200 Hz recordings as they were). The session subset's final range was run once at it.
-design_commit: 22d36a7
+# The commit whose method the final range measures: the decision rebuilt on the instrument (accept on the
+# held-out reduction beyond the extension's threshold, the finding named when it leaves structure with that
+# said; thresholds from model-made and generator-made calibration nulls), frozen after the development
+# seeds and scored once on the final records. Its search (rank, refits) is the earlier design commit
+# 22d36a7's, unchanged, so the records of that search are scored by this decision.
+design_commit: b0d20cd
 calibration:
   nulls: 59                     # n + 1 = 60: the 95 % order statistic is the 57th value, exactly 5 %
   oracle_nulls: 30              # of these, the first n also run the oracle arm (its null distribution)
