@@ -253,3 +253,14 @@ def test_extension_intervals_propagate_the_refit_covariance_in_closed_form():
     assert out["mass_kg"] == {"value": pytest.approx(6.0), "unit": "kg", "low": None, "high": None,
                               "refitted": False, "identifiable": None}
     assert out["frequency_hz"]["identifiable"] and not out["damping_ratio"]["identifiable"]   # c at its bound
+
+
+def test_the_channels_a_verdict_rests_on_are_recorded_in_words():
+    from pipeline.diagnosis.stage import channels
+    from pipeline.fit.problem import Objective
+    out = channels(Objective(grf_windows=((0.0, 0.05, 2.0), (0.05, 0.2, 1.0)), angle_tolerance_deg=2.0))
+    assert out["decision"] == "held-out vertical GRF over 0-200 ms (RMS, % of each trial's peak)"
+    assert out["refit"] == ["vertical GRF 0-50 ms after touchdown (weight 2)",
+                            "vertical GRF 50-200 ms after touchdown (weight 1)",
+                            "segment angles at the trial's angle time (tolerance 2 deg)"]
+    assert len(channels(Objective(grf_windows=((0.0, 0.1, 1.0),)))["refit"]) == 1

@@ -162,7 +162,7 @@ def rank(context: Context) -> dict:
                    added=0, span_s=c.objective.end_s)
     out = {"noise": noise, "locations": locations, "ranked": ranked, "span_s": c.objective.end_s,
            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out],
-           "base_at_bounds": base_at_bounds(c.free, c.base_fit.values)}
+           "base_at_bounds": base_at_bounds(c.free, c.base_fit.values), "channels": channels(c.objective)}
     if not c.held_out:
         # one landing: the base has no held-out summary (None, so nothing can read in-sample numbers as
         # held-out ones); the fit trial's own residual, at its fitted shift, is kept under its own name
@@ -174,6 +174,17 @@ def rank(context: Context) -> dict:
     base = {**_summary(held), "bic": base_bic, "whiteness_p": float(max(whiteness))}
     base["structure"] = base["rms_percent"]
     return {**out, "base": base}
+
+
+def channels(objective: Objective) -> dict:
+    """What the decision reads ("decision": the held-out statistic) and what the refits fit ("refit"),
+    in words with units: the record of which channels a verdict rests on."""
+    refit = [f"vertical GRF {1000 * a:.0f}-{1000 * b:.0f} ms after touchdown (weight {w:g})"
+             for a, b, w in objective.grf_windows]
+    if objective.angle_tolerance_deg is not None:
+        refit.append(f"segment angles at the trial's angle time (tolerance {objective.angle_tolerance_deg:g} deg)")
+    return {"decision": f"held-out vertical GRF over 0-{1000 * objective.end_s:.0f} ms (RMS, % of each trial's peak)",
+            "refit": refit}
 
 
 def base_at_bounds(free, values: dict) -> list:
@@ -322,7 +333,7 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
             "before_trials": base["trials"], "after_trials": chosen["trials"] if chosen else None,
             "extension_values": chosen["values"] if chosen else None,
             "remaining_structure": verdict["remaining_structure"],
-            "base_at_bounds": ranking.get("base_at_bounds") or [],
+            "base_at_bounds": ranking.get("base_at_bounds") or [], "channels": ranking.get("channels"),
             "effective_samples": decision.effective_samples(base),
             "noise": ranking["noise"], "whiteness_p": base["whiteness_p"],
             "bic_base": base["bic"], "fit_trials": ranking["fit_trials"], "held_out_trials": ranking["held_out"],
