@@ -26,6 +26,7 @@ from model import simulate
 from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.candidates import parameter_intervals
 from pipeline.diagnosis.features import state_features
+from pipeline.diagnosis.generic import generic_gain
 from pipeline.diagnosis.finding import bounds_sentence, finding, insufficient_finding, with_caution
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
@@ -137,7 +138,7 @@ def rank(context: Context) -> dict:
     c = context
     noise = noise_estimates(c.fit_trials + c.held_out, quiet_n=c.quiet_n)
     body_weight = c.base.body_weight_n
-    locations = {}
+    locations, sets = {}, {"fit": [], "held_out": []}
     for trial in c.fit_trials + c.held_out:
         shift = c.shifts.get(trial.name)
         if shift is None:
@@ -145,9 +146,10 @@ def rank(context: Context) -> dict:
         time, residual = grf_errors_n(c.base, trial, shift_s=shift, rate_hz=c.rate_hz, span_s=c.objective.end_s)
         table = simulate(c.base.with_initial(trial.initial), duration_s=c.objective.end_s + 0.005,
                          output_rate_hz=c.rate_hz).table
+        features = state_features(table, time, shift_s=shift)
         record = locate(time, residual / body_weight, noise_sd=noise["plate_noise_n"] / body_weight,
-                        scale=float(np.ptp(trial.grf_y_n)) / body_weight,
-                        features=state_features(table, time, shift_s=shift))
+                        scale=float(np.ptp(trial.grf_y_n)) / body_weight, features=features)
+        sets["fit" if trial in c.fit_trials else "held_out"].append((trial.name, features, residual / body_weight))
         record["trial"], record["shift_s"], record["role"] = trial.name, shift, (
             "fit" if trial in c.fit_trials else "held_out")
         locations[trial.name] = record
@@ -162,7 +164,8 @@ def rank(context: Context) -> dict:
                    added=0, span_s=c.objective.end_s)
     out = {"noise": noise, "locations": locations, "ranked": ranked, "span_s": c.objective.end_s,
            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out],
-           "base_at_bounds": base_at_bounds(c.free, c.base_fit.values), "channels": channels(c.objective)}
+           "base_at_bounds": base_at_bounds(c.free, c.base_fit.values), "channels": channels(c.objective),
+           "generic": generic_gain(sets["fit"], sets["held_out"]) if sets["held_out"] else None}
     if not c.held_out:
         # one landing: the base has no held-out summary (None, so nothing can read in-sample numbers as
         # held-out ones); the fit trial's own residual, at its fitted shift, is kept under its own name
