@@ -253,6 +253,11 @@ def test_extension_intervals_propagate_the_refit_covariance_in_closed_form():
     assert out["mass_kg"] == {"value": pytest.approx(6.0), "unit": "kg", "low": None, "high": None,
                               "refitted": False, "identifiable": None}
     assert out["frequency_hz"]["identifiable"] and not out["damping_ratio"]["identifiable"]   # c at its bound
+    # a value the data do not fix: no interval of a million-fold, no overflow, said in words
+    loose = {**uncertainty, "sd_natural": {k1: 400.0, c: sd_c}}
+    frequency = parameter_intervals("viscera", fit, loose)["frequency_hz"]
+    assert frequency["low"] is None and frequency["high"] is None and frequency["identifiable"] is False
+    assert "more than a factor 1000" in frequency["note"]
 
 
 def test_the_channels_a_verdict_rests_on_are_recorded_in_words():

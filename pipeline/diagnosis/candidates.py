@@ -165,6 +165,7 @@ def read_back(name: str, params) -> dict:
 # the two-sided 95 % normal quantile: an extension parameter's interval is its linearised value +- Z95
 # sd (positive parameters in ln, so the interval stays positive)
 Z95 = 1.959963984540054
+WIDEST_FACTOR = 1e3        # a positive parameter whose interval spans more than this either way: not identifiable
 UNIT_SUFFIXES = (("_n_per_m2", "N/m^2"), ("_m_per_s", "m/s"), ("_kg", "kg"), ("_hz", "Hz"), ("_s", "s"))
 
 
@@ -183,7 +184,8 @@ def parameter_intervals(name: str, fit, uncertainty: dict, /, *, step: float = 1
     variance is the gradient (finite differences of ``step`` in the natural coordinates) through
     their covariance. A parameter no refitted address moves (a rider's mass: an outer value) has no
     interval (low, high None; refitted False). identifiable: False when an address it depends on
-    is not identifiable by the bootstrap's criteria or sits at a bound."""
+    is not identifiable by the bootstrap's criteria or sits at a bound, or when the interval spans more
+    than WIDEST_FACTOR either way (low, high None, with a note)."""
     params = fit.params
     values = read_back(name, params)
     own = {p.address for p in free_parameters(name, params)}
@@ -208,7 +210,11 @@ def parameter_intervals(name: str, fit, uncertainty: dict, /, *, step: float = 1
                  "identifiable": None}
         if moved_by:
             s = math.sqrt(max(float(g @ covariance @ g), 0.0))
-            low, high = (v * math.exp(-Z95 * s), v * math.exp(Z95 * s)) if v > 0 else (v - Z95 * s, v + Z95 * s)
-            entry.update(low=float(low), high=float(high), identifiable=not (set(moved_by) & weak))
+            if v > 0 and Z95 * s > math.log(WIDEST_FACTOR):
+                # a linearised interval wider than this says only that the data do not fix the value
+                entry.update(identifiable=False, note=f"the 95 % interval spans more than a factor {WIDEST_FACTOR:g}")
+            else:
+                low, high = (v * math.exp(-Z95 * s), v * math.exp(Z95 * s)) if v > 0 else (v - Z95 * s, v + Z95 * s)
+                entry.update(low=float(low), high=float(high), identifiable=not (set(moved_by) & weak))
         out[q] = entry
     return out

@@ -80,7 +80,7 @@ def parameter_rows(extension_parameters) -> list:
     rows = []
     for name, parameters in (extension_parameters or {}).items():
         for parameter, p in parameters.items():
-            interval = ("not refitted" if not p.get("refitted") else
+            interval = ("not refitted" if not p.get("refitted") else p["note"] if p.get("note") else
                         f"{fmt.sig(p.get('low'), 3)} to {fmt.sig(p.get('high'), 3)}")
             identifiable = fmt.MISSING if p.get("identifiable") is None else ("yes" if p["identifiable"] else "no")
             rows.append([name, parameter, fmt.sig(p.get("value"), 3), p.get("unit", ""), interval, identifiable])
