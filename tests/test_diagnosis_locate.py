@@ -269,3 +269,26 @@ def test_the_channels_a_verdict_rests_on_are_recorded_in_words():
                             "vertical GRF 50-200 ms after touchdown (weight 1)",
                             "segment angles at the trial's angle time (tolerance 2 deg)"]
     assert len(channels(Objective(grf_windows=((0.0, 0.1, 1.0),)))["refit"]) == 1
+
+
+def test_the_generic_model_predicts_a_residual_made_of_state_features_and_not_noise():
+    """Two landings on one clock: a residual that is 0.3 x heel compression squared minus 0.1 x a
+    joint velocity (plus small noise) is predicted on the held-out landing from the fit landing's
+    coefficients (gain near 1, the two features its clues); pure noise is not (gain <= 0.05)."""
+    from pipeline.diagnosis.generic import generic_gain
+    rng = np.random.default_rng(5)
+    t = np.linspace(0.0, 0.2, 241)
+
+    def landing(phase):
+        compression = np.clip(np.sin(np.pi * t / 0.06 + phase), 0, None) * 0.01
+        return {"heel_compression_m2": compression ** 2 * 1e4, "knee_angular_velocity_rad_per_s":
+                np.cos(2 * np.pi * 7 * t + phase), "time_since_touchdown_s": t}
+
+    fit_f, held_f = landing(0.0), landing(0.3)
+    shape = lambda f: 0.3 * f["heel_compression_m2"] - 0.1 * f["knee_angular_velocity_rad_per_s"]   # noqa: E731
+    out = generic_gain([("a", fit_f, shape(fit_f) + rng.normal(0, 0.005, t.size))],
+                       [("b", held_f, shape(held_f) + rng.normal(0, 0.005, t.size))])
+    assert out["gain"] > 0.9
+    assert {c["feature"] for c in out["clues"][:2]} == {"heel_compression_m2", "knee_angular_velocity_rad_per_s"}
+    noise = generic_gain([("a", fit_f, rng.normal(0, 1, t.size))], [("b", held_f, rng.normal(0, 1, t.size))])
+    assert noise["gain"] <= 0.05

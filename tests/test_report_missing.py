@@ -164,3 +164,13 @@ def test_insufficient_data_is_said_with_its_reason_in_the_section_and_the_summar
     assert "insufficient_data (one landing)" in text.replace("_ ", "_")   # a narrow column breaks after "_"
     assert "diagnosis not run" in text
     assert "insufficient_data: the subject has one landing, so no extension can be tested out of sample" in text
+
+
+def test_the_generic_model_is_said_as_a_clue_with_its_features_in_words():
+    from pipeline.report.missing import generic_sentence
+    text = generic_sentence({"gain": 0.384, "clues": [{"feature": "heel_compression_m2"},
+                                                      {"feature": "hip_angular_velocity_rad_per_s"},
+                                                      {"feature": "forefoot_height_m"}, {"feature": "x_m"}]})
+    assert "predicts 38 % of the held-out residual's RMS" in text
+    assert "leans most on heel compression squared, hip angular velocity, forefoot height." in text
+    assert "not a verdict" in text and generic_sentence(None) == "" and generic_sentence({"gain": None}) == ""

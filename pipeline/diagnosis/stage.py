@@ -337,6 +337,7 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
             "extension_values": chosen["values"] if chosen else None,
             "remaining_structure": verdict["remaining_structure"],
             "base_at_bounds": ranking.get("base_at_bounds") or [], "channels": ranking.get("channels"),
+            "generic": ranking.get("generic"),
             "effective_samples": decision.effective_samples(base),
             "noise": ranking["noise"], "whiteness_p": base["whiteness_p"],
             "bic_base": base["bic"], "fit_trials": ranking["fit_trials"], "held_out_trials": ranking["held_out"],

@@ -75,6 +75,19 @@ def candidate_rows(diagnosis: dict) -> list:
     return rows
 
 
+def generic_sentence(generic) -> str:
+    """The generic residual model in words: how much of the held-out residual a linear model in the
+    base's state features predicts, and the features it leans on (a clue, not a verdict)."""
+    if not generic or generic.get("gain") is None:
+        return ""
+    clues = ", ".join(feature_words(c["feature"]) for c in generic.get("clues", [])[:3])
+    return (f"A generic model of the residual (a ridge regression on the base simulation's state features, fitted "
+            f"on the fitted landing) predicts {100 * generic['gain']:.0f} % of the held-out residual's RMS; it leans "
+            f"most on {clues}. A clue to where the model's physics differs from the recording's, not a verdict: it "
+            "predicts the residual of recordings made by other, equivalent physics as well (docs/diagnosis.md, "
+            "the generic residual model).")
+
+
 def parameter_rows(extension_parameters) -> list:
     """One row per parameter of the found extension(s): value, unit, 95 % interval, identifiable."""
     rows = []
@@ -146,6 +159,9 @@ def _diagnosis(doc, diagnosis: dict, figure) -> None:
                        "landing; negative: better) is reported beside it, not a test. A threshold of 100 % or more "
                        "cannot be passed: that extension is not distinguishable from the base model's ordinary "
                        "misfit.")
+    generic = generic_sentence(details.get("generic"))
+    if generic:
+        doc.paragraph(generic, size_pt=7.5)
     found = parameter_rows(diagnosis.get("extension_parameters"))
     if found:
         doc.table(["extension", "parameter", "value", "unit", "95 % interval", "identifiable"], found,
