@@ -32,6 +32,10 @@ def _fit_options(parser):
                         help="fit.grf_unit_fraction")
     parser.add_argument("--angle-tolerance-deg", type=float, default=settings.FIT_ANGLE_TOLERANCE_DEG,
                         help="fit.angle_tolerance_deg")
+    parser.add_argument("--angle-track-landings", choices=("forefoot", "always", "never"),
+                        default=settings.FIT_ANGLE_TRACK_LANDINGS, help="fit.angle_track_landings")
+    parser.add_argument("--angle-track-tolerance-deg", type=float, default=settings.FIT_ANGLE_TRACK_TOLERANCE_DEG,
+                        help="fit.angle_track_tolerance_deg")
     parser.add_argument("--torque-bound-factor", type=float, default=settings.FIT_TORQUE_BOUND_FACTOR,
                         help="fit.torque_bound_factor")
     parser.add_argument("--coupling-bound-factor", type=float, default=settings.FIT_COUPLING_BOUND_FACTOR,

@@ -194,6 +194,19 @@ def value_at(time_s: np.ndarray, values: np.ndarray, instant_s: float) -> float:
     return float((1 - w) * values[i] + w * values[i + 1])
 
 
+def angle_track(angles: pd.DataFrame, /, *, touchdown_s: float, span_s: float) -> tuple[np.ndarray, dict]:
+    """The segment angles' trajectories after touchdown: the marker samples from touchdown to
+    touchdown + ``span_s`` (or the record's end), as (time from touchdown [s], {segment: angle
+    [rad]}) on the touchdown branch (:func:`on_touchdown_branch`), NaN where a landmark is
+    missing. What the fit compares a landing's rotation with (pipeline/fit/residuals.py)."""
+    time_s = check_time(angles["time_s"].to_numpy(dtype=float), field="angles.time_s")
+    inside = (time_s >= touchdown_s) & (time_s <= touchdown_s + span_s + 1e-9)
+    track = {segment: on_touchdown_branch(angles[f"{segment}_rad"].to_numpy(), time_s,
+                                          touchdown_s=touchdown_s)[inside]
+             for segment in SEGMENTS if f"{segment}_rad" in angles}
+    return time_s[inside] - touchdown_s, track
+
+
 def com_position(landmarks_2d: pd.DataFrame, /) -> np.ndarray:
     """Whole-body COM estimate (COM_MODEL) [m], (n, 2) x forward, y up; NaN
     where a landmark it needs is missing."""

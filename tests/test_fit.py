@@ -5,6 +5,7 @@ seed's), sampled like a 1200 Hz plate whose first sample above threshold
 falls 0.4 ms after the true contact, with white noise; fitted from the
 seed's values by the seed's staged procedure."""
 import math
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -17,9 +18,10 @@ from pipeline.fit.engine import fit
 from pipeline.fit.loads import table5, variant_results
 from pipeline.fit.metrics import grf_metrics
 from pipeline.fit.problem import LINEAR, FreeParameter, Objective, TrialData
-from pipeline.fit.residuals import PENALTY, segment_angles_deg
+from pipeline.errors import InputError
+from pipeline.fit.residuals import PENALTY, segment_angles_deg, track_residuals
 from pipeline.fit.sensitivity import late_peak_finding, one_at_a_time, sensitivity_items
-from pipeline.fit.staged import StagedOptions, angles_after, staged_fit
+from pipeline.fit.staged import StagedOptions, angles_after, staged_fit, track_fields
 from pipeline.fit.uncertainty import bootstrap, correlation_length
 from pathlib import Path
 
@@ -256,3 +258,97 @@ def test_a_time_shift_starts_where_a_previous_fit_left_it():
     started = time_shift_parameters(trials, starts={"a": 0.0005, "b": 0.01})
     assert [p.start for p in started] == [0.0005, pytest.approx(1.0 / RATE_HZ)]
     assert [p.start for p in time_shift_parameters(trials)] == [None, None]
+
+
+# --- angle trajectories: the fit channel of landings that are not heel-first ----------------------
+
+def _forefoot_first(seed):
+    """The seed subject landing forefoot first: the foot 20 deg short of flat and still rotating onto
+    the heel (300 deg/s, about OpenCap's drop jumps), the ankle softer than the seed's."""
+    initial = seed.initial.to_mapping()
+    initial.update(first_contact="metatarsal_heads", angles_deg={**initial["angles_deg"], "foot": -70.0},
+                   angular_velocities_deg_per_s={**initial["angular_velocities_deg_per_s"], "foot": 300.0})
+    start = seed.with_initial(initial)
+    truth = updated(start, values={"ankle_torque.stiffness_n_m_per_deg": 2.0, "ankle_torque.initial_torque_n_m": 0.0})
+    return start, truth, initial
+
+
+def _track_trial(truth, initial, *, track_rate_hz=240.0):
+    fine = simulate(truth, duration_s=0.12, output_rate_hz=24000.0).table
+    t = np.arange(0.0, 0.11, 1.0 / RATE_HZ)
+    grf = np.interp(t, fine["time_from_touchdown_s"], fine["grf_y_n"]) + np.random.default_rng(3).normal(0.0, NOISE_N, t.size)
+    angles = {seg: v for (seg, kind), v in segment_angles_deg(fine, truth, 0.040).items() if kind == "bone"}
+    track_t = np.arange(0.0, 0.105, 1.0 / track_rate_hz)
+    track = {b: np.degrees(np.interp(track_t, fine["time_from_touchdown_s"], fine[f"angle_{b}_rad"]))
+             for b in ("foot", "shank", "thigh", "trunk")}
+    return fine, TrialData("ff", initial, t, grf, angles, sample_interval_s=1.0 / RATE_HZ,
+                           angle_track_time_s=track_t, angle_track_deg=track)
+
+
+def test_track_residuals_of_a_constant_offset_by_hand(seed):
+    """A segment whose whole trajectory is off by d contributes d / tolerance / sqrt(n) per sample,
+    so (d / tolerance)^2 to the sum of squares whatever the marker rate; a segment on target, 0."""
+    start, truth, initial = _forefoot_first(seed)
+    fine, trial = _track_trial(truth, initial)
+    offset, tolerance = 3.0, 1.5
+    shifted = replace(trial, angle_track_deg={**trial.angle_track_deg, "foot": trial.angle_track_deg["foot"] - offset})
+    for rate in (100.0, 240.0):
+        _, at_rate = _track_trial(truth, initial, track_rate_hz=rate)
+        at_rate = replace(at_rate, angle_track_deg={**at_rate.angle_track_deg,
+                                                    "foot": at_rate.angle_track_deg["foot"] - offset})
+        values, labels = track_residuals(fine, truth, at_rate, shift_s=0.0, tolerance_deg=tolerance, end_s=0.1)
+        foot = np.array([seg == "foot" for seg, _ in labels])
+        assert np.sum(values[foot] ** 2) == pytest.approx((offset / tolerance) ** 2, rel=1e-6)
+        assert np.max(np.abs(values[~foot])) < 1e-3            # the same simulation, interpolated
+        assert max(t for _, t in labels) <= 0.1 + 1e-9
+    # an angle 360 deg away is the same angle
+    turned = replace(shifted, angle_track_deg={**shifted.angle_track_deg, "foot": shifted.angle_track_deg["foot"] + 360})
+    a, _ = track_residuals(fine, truth, shifted, shift_s=0.0, tolerance_deg=tolerance, end_s=0.1)
+    b, _ = track_residuals(fine, truth, turned, shift_s=0.0, tolerance_deg=tolerance, end_s=0.1)
+    assert np.allclose(a, b)
+
+
+def test_which_landings_fit_their_trajectories(seed):
+    start, truth, initial = _forefoot_first(seed)
+    _, forefoot = _track_trial(truth, initial)
+    heel = replace(forefoot, initial={**initial, "first_contact": "heel"})
+    both = replace(forefoot, initial={**initial, "first_contact": ["heel", "metatarsal_heads"]})
+    without = replace(forefoot, angle_track_deg={})
+    on = {"angle_track_tolerance_deg": 1.0, "angle_track_end_s": 0.1}
+    assert track_fields([forefoot], StagedOptions(), end_s=0.1) == on
+    assert track_fields([heel], StagedOptions(), end_s=0.1) == {}
+    assert track_fields([both], StagedOptions(), end_s=0.1) == {}          # the heel lands at once
+    assert track_fields([heel], StagedOptions(angle_track_landings="always"), end_s=0.1) == on
+    assert track_fields([forefoot], StagedOptions(angle_track_landings="never"), end_s=0.1) == {}
+    assert track_fields([without], StagedOptions(angle_track_landings="always"), end_s=0.1) == {}
+    with pytest.raises(InputError, match="fit.angle_track_landings"):
+        track_fields([forefoot], StagedOptions(angle_track_landings="sometimes"), end_s=0.1)
+
+
+def test_a_forefoot_landing_fits_its_rotation_onto_the_heel(seed):
+    """Round trip: fitted from the seed's ankle, the forefoot-first landing's foot trajectory comes
+    back within the 1 deg tolerance, and the heel comes down when it did in the truth (within a
+    millisecond)."""
+    start, truth, initial = _forefoot_first(seed)
+    fine, trial = _track_trial(truth, initial)
+    staged = staged_fit(start, fit_trial=trial)
+    within = int(np.sum(trial.angle_track_time_s <= 0.1 + 1e-9))        # the GRF span, 0-100 ms
+    assert staged.final.residuals["ff"]["track"].size == 4 * within
+    fitted = simulate(staged.params.with_initial(initial), duration_s=0.105, output_rate_hz=24000.0).table
+    foot = np.degrees(np.interp(trial.angle_track_time_s, fitted["time_from_touchdown_s"], fitted["angle_foot_rad"]))
+    assert np.sqrt(np.mean((foot - trial.angle_track_deg["foot"]) ** 2)) < 1.0
+    first_heel = lambda table: float(np.min(table["time_from_touchdown_s"][table["contact_heel_fy_n"] > 0]))  # noqa: E731
+    assert first_heel(fitted) == pytest.approx(first_heel(fine), abs=1e-3)
+
+
+def test_a_landing_reads_its_trajectories_and_refuses_a_ragged_one(seed):
+    from pipeline.fit.stage import landing_trial
+
+    t = np.arange(0.0, 0.11, 1.0 / RATE_HZ)
+    common = dict(initial=seed.initial.to_mapping(), time_s=t, grf_n=1000.0 + 0 * t, angles_deg={}, angle_time_s=0.04)
+    trial = landing_trial("a", **common, angle_track_deg={"time_from_touchdown_s": [0.0, 0.01], "foot": [-70.0, None]})
+    assert trial.angle_track_time_s.tolist() == [0.0, 0.01]
+    assert trial.angle_track_deg["foot"][0] == -70.0 and math.isnan(trial.angle_track_deg["foot"][1])
+    assert landing_trial("b", **common).angle_track_deg == {}
+    with pytest.raises(InputError, match=r"trial c: angles_track_deg\.foot: expected 2 angles"):
+        landing_trial("c", **common, angle_track_deg={"time_from_touchdown_s": [0.0, 0.01], "foot": [-70.0]})

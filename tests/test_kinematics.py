@@ -4,7 +4,7 @@ import pandas as pd
 import pytest
 
 from pipeline.errors import InputError
-from pipeline.kinematics import (COM_MODEL, landing_angles, project_landmarks,
+from pipeline.kinematics import (COM_MODEL, angle_track, landing_angles, project_landmarks,
                                  resolve_landmarks, sagittal_frame, segment_angles)
 from pipeline.recording import Markers
 from pipeline.touchdown import touchdown_velocities
@@ -158,6 +158,22 @@ def test_landing_values_interpolated_and_fall_velocity_recovered():
         assert np.degrees(rates.angles[segment].rate) == pytest.approx(rate_deg_per_s, abs=1e-6)
     # The heel translates only, so its velocity is the fall velocity.
     assert [fit.rate for fit in rates.landmarks["heel"]] == pytest.approx([0.3, -2.9], abs=1e-6)
+
+
+def test_angle_track_is_the_landing_on_the_touchdown_branch():
+    """The trajectories start at touchdown (the first sample at or after it), end at the span, and
+    continue the touchdown value without a 360 deg jump (the shank near -180 deg)."""
+    t, touchdown_s, figure = landing_motion()
+    angles, _, _ = sagittal_angles(markers_in_lab(figure, "y_up_along_plus_z", t))
+    times, track = angle_track(angles, touchdown_s=touchdown_s, span_s=0.040)
+    assert sorted(track) == ["foot", "shank", "thigh", "trunk"]
+    assert times[0] >= 0.0 and times[0] < 1.0 / RATE_HZ and times[-1] <= 0.040 + 1e-9
+    at = landing_angles(angles, touchdown_s=touchdown_s)
+    for segment, values in track.items():
+        assert np.all(np.abs(np.diff(np.degrees(values))) < 10.0), segment
+        # linear in time here, so the sample nearest +40 ms is within one sample's rotation of it
+        step = abs(AFTER_DEG[segment] - IMPACT_DEG[segment]) / 0.040 / RATE_HZ
+        assert np.degrees(values[-1] - at.after_rad[segment]) == pytest.approx(0.0, abs=step + 1e-6)
 
 
 def test_com_of_a_rigidly_falling_body_falls_at_2_9_m_per_s():

@@ -39,7 +39,8 @@ def _read_trial(name, touchdown_path, landing_path, grf, params):
     angles = landing.get("angles_after_deg") or {}
     trial = landing_trial(name, initial=document["initial"], time_s=rows["time_from_touchdown_s"].to_numpy(),
                           grf_n=rows["vertical_n"].to_numpy(), angles_deg=angles,
-                          angle_time_s=landing.get("after_touchdown_s", 0.040))
+                          angle_time_s=landing.get("after_touchdown_s", 0.040),
+                          angle_track_deg=landing.get("angles_track_deg"))
     return trial, landing.get("angles_touchdown_deg") or {}
 
 
@@ -66,11 +67,13 @@ def _units(provenance) -> dict:
 
 
 STAGED_OPTION_NAMES = ("grf_windows", "grf_unit_fraction", "angle_tolerance_deg", "torque_bound_factor",
-                       "coupling_bound_factor", "pad_bound_factor", "max_rounds", "max_evaluations")
+                       "coupling_bound_factor", "pad_bound_factor", "max_rounds", "max_evaluations",
+                       "angle_track_landings", "angle_track_tolerance_deg")
 
 
 def staged_options(*, grf_windows, grf_unit_fraction, angle_tolerance_deg, torque_bound_factor,
-                   coupling_bound_factor, pad_bound_factor, max_rounds, max_evaluations) -> StagedOptions:
+                   coupling_bound_factor, pad_bound_factor, max_rounds, max_evaluations,
+                   angle_track_landings, angle_track_tolerance_deg) -> StagedOptions:
     """The staged fit's options from the command line's values (config keys fit.*; windows as a flat
     start_s end_s weight list): the fit stage and the diagnosis build them here, so both stages fit
     the same free parameters within the same bounds."""
@@ -81,7 +84,8 @@ def staged_options(*, grf_windows, grf_unit_fraction, angle_tolerance_deg, torqu
     return StagedOptions(angle_tolerance_deg=angle_tolerance_deg, grf_windows=windows,
                          grf_unit_fraction=grf_unit_fraction, coupling_bound_factor=coupling_bound_factor,
                          pad_bound_factor=pad_bound_factor, torque_bound_factor=torque_bound_factor,
-                         max_rounds=max_rounds, max_evaluations=max_evaluations)
+                         max_rounds=max_rounds, max_evaluations=max_evaluations,
+                         angle_track_landings=angle_track_landings, angle_track_tolerance_deg=angle_track_tolerance_deg)
 
 
 def staged_options_from_config(fit: dict) -> StagedOptions:

@@ -147,6 +147,11 @@ def _check_sync(planar, event, source):
         warn(source, field, unusual)
 
 
+# The segment angles written after touchdown for the fit's trajectory target: the diagnosis's
+# default span (0.2 s) and a margin for a longer one.
+TRACK_SPAN_S = 0.3
+
+
 def landing_kinematics(*, subject, markers, filled_markers, meta, events, forces, after_touchdown_s,
                        flight_window_s, flight_angle_window_s,
                        first_contact_window_s, gravity_m_per_s2, angles, landing):
@@ -169,6 +174,7 @@ def landing_kinematics(*, subject, markers, filled_markers, meta, events, forces
         planar = kinematics.project_landmarks(landmarks, frame=frame)
         table = kinematics.segment_angles(planar)
         at = kinematics.landing_angles(table, touchdown_s=touchdown_s, after_s=after_touchdown_s)
+        track_time_s, track = kinematics.angle_track(table, touchdown_s=touchdown_s, span_s=TRACK_SPAN_S)
         # the same frame for both tables, so the filtered angles and the fitted rates share axes
         flight_planar = kinematics.project_landmarks(kinematics.resolve_landmarks(unfiltered, spec=spec), frame=frame)
         rates = touchdown.touchdown_velocities(flight_planar, touchdown_s=touchdown_s, window_s=flight_window_s,
@@ -190,6 +196,8 @@ def landing_kinematics(*, subject, markers, filled_markers, meta, events, forces
         "sagittal_frame": {"forward_lab": frame.projection[0], "up_lab": frame.projection[1], **frame.how},
         "angles_touchdown_deg": degrees(at_touchdown),
         "angles_after_deg": degrees(at.after_rad),
+        "angles_track_deg": {"time_from_touchdown_s": track_time_s,
+                             **{name: np.degrees(values) for name, values in track.items()}},
         "angular_velocity_touchdown_deg_per_s": {n: _rate(f, np.degrees(1.0)) for n, f in rates.angles.items()},
         "landmark_velocity_touchdown_m_per_s": {n: [_rate(fx), _rate(fy)] for n, (fx, fy) in rates.landmarks.items()},
         "com_velocity_touchdown_m_per_s": [_rate(f) for f in rates.com], "com_note": kinematics.COM_NOTE,

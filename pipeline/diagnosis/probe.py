@@ -27,12 +27,12 @@ from pipeline.fit.residuals import fit_columns, trial_residuals
 
 
 def residual_vector(table_sets, trials, *, shifts, objective, n_priors: int) -> np.ndarray:
-    """The engine's residual vector (trial by trial: grf, angles; then zero prior rows) of one
+    """The engine's residual vector (trial by trial, each channel in the engine's order; then zero prior rows) of one
     parameter set's simulations [(columns, ModelParameters) per trial]."""
     parts = []
     for (columns, params), trial in zip(table_sets, trials):
         channels = trial_residuals(columns, params, trial, shift_s=shifts.get(trial.name, 0.0), objective=objective)
-        parts += [channels["grf"], channels["angles"]]
+        parts += list(channels.values())
     return np.concatenate(parts + [np.zeros(n_priors)])
 
 

@@ -22,6 +22,7 @@ resolve the impact).
 from __future__ import annotations
 
 import math
+from dataclasses import replace
 
 import numpy as np
 
@@ -133,13 +134,10 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
         params = parse_parameters(extended)
         added = [p for name in names for p in free_parameters(name, params)]
         start = clip_start(added, params)
-        from dataclasses import replace
         added = [replace(p, start=start[p.address]) for p in added]
         free = list(base_free) + added + time_shift_parameters(fit_trials, starts=shifts)
         result = fit(params, free=free, trials=fit_trials,
-                     objective=Objective(grf_windows=objective.grf_windows, grf_unit_fraction=objective.grf_unit_fraction,
-                                         angle_tolerance_deg=objective.angle_tolerance_deg, priors=tuple(priors),
-                                         variant=objective.variant),
+                     objective=replace(objective, priors=tuple(priors)),
                      max_evaluations=max_evaluations, progress=say)
         if best is None or result.cost < best[0].cost:
             best = (result, combo, len(added) + sum(len(o) for o in combo))

@@ -35,7 +35,7 @@ from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import Objective, time_shift_parameters
-from pipeline.fit.staged import StagedOptions, coupling_parameters, shift_only, torque_parameters
+from pipeline.fit.staged import StagedOptions, coupling_parameters, shift_only, torque_parameters, track_fields
 from pipeline.fit.uncertainty import bootstrap
 
 # Refits: the three best-scoring extensions (docs/diagnosis.md: on the calibration suite the true
@@ -105,7 +105,8 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
     objective = Objective(grf_windows=span_windows(options.grf_windows, span_s),
                           grf_unit_fraction=options.grf_unit_fraction,
                           angle_tolerance_deg=options.angle_tolerance_deg if has_angles else None,
-                          priors=tuple(priors if has_angles else coupling_priors))
+                          priors=tuple(priors if has_angles else coupling_priors),
+                          **track_fields(chosen, options, end_s=span_s))
     if not has_angles:
         free, priors = coupling_free, coupling_priors
     # the fit trials' shifts first, the model fixed (the fitted parameters do not carry them), so that
@@ -186,6 +187,9 @@ def channels(objective: Objective) -> dict:
              for a, b, w in objective.grf_windows]
     if objective.angle_tolerance_deg is not None:
         refit.append(f"segment angles at the trial's angle time (tolerance {objective.angle_tolerance_deg:g} deg)")
+    if objective.angle_track_tolerance_deg is not None:
+        refit.append(f"bone segment angles' trajectories 0-{1000 * objective.angle_track_end_s:.0f} ms after touchdown "
+                     f"(tolerance {objective.angle_track_tolerance_deg:g} deg RMS)")
     return {"decision": f"held-out vertical GRF over 0-{1000 * objective.end_s:.0f} ms (RMS, % of each trial's peak)",
             "refit": refit}
 

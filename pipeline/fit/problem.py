@@ -118,7 +118,9 @@ class TrialData:
     the recorded vertical GRF; angles_deg: measured segment angles [deg] at
     ``angle_time_s`` [s] after touchdown (segment name -> angle; the seed's
     Table 2 at 40 ms); sample_interval_s: the plate's sampling interval [s]
-    (bounds the time shift).
+    (bounds the time shift); angle_track_time_s [s after touchdown] and
+    angle_track_deg (segment name -> bone angle [deg] at those times): the
+    measured segment-angle trajectories after touchdown (empty: none).
     """
 
     name: str
@@ -128,6 +130,8 @@ class TrialData:
     angles_deg: Mapping = field(default_factory=dict)
     angle_time_s: float = 0.040
     sample_interval_s: float = 1.0 / 1200.0
+    angle_track_time_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
+    angle_track_deg: Mapping = field(default_factory=dict)
 
     @property
     def peak_grf_n(self) -> float:
@@ -144,8 +148,12 @@ class Objective:
     RMS error of 1 % of the peak (the default unit) adds weight^2 / 2 to the
     cost, whatever the sampling rate (empty: no GRF target). angle_tolerance_deg: bone and soft-tissue segment angles at the
     trial's angle_time_s, residual (model - measured) / tolerance (None: no
-    angle target); priors: Prior penalties. variant: the model variant
-    simulated.
+    angle target); angle_track_tolerance_deg: the bone segment angles'
+    trajectories from touchdown to angle_track_end_s [s], residual (model -
+    measured) / tolerance / sqrt(samples of the segment), so a segment whose
+    RMS error is one tolerance adds 1/2 to the cost, as one angle target
+    missed by its tolerance (None: no trajectory target); priors: Prior
+    penalties. variant: the model variant simulated.
     """
 
     grf_windows: tuple = ()
@@ -153,10 +161,13 @@ class Objective:
     angle_tolerance_deg: float | None = None
     priors: tuple = ()
     variant: str = "wobbling"
+    angle_track_tolerance_deg: float | None = None
+    angle_track_end_s: float = 0.0
 
     @property
     def end_s(self) -> float:
-        return max([end for _, end, _ in self.grf_windows], default=0.0)
+        track = self.angle_track_end_s if self.angle_track_tolerance_deg is not None else 0.0
+        return max([end for _, end, _ in self.grf_windows] + [track], default=0.0)
 
 
 def time_shift_parameters(trials, /, *, starts: Mapping | None = None) -> list[FreeParameter]:

@@ -5,7 +5,10 @@
 (dimensionless), the windows first weighted by what the trial's force rate
 resolves of the impact (:func:`rate_weighted_windows`);
 ``angles``: bone and soft-tissue segment angles at the trial's angle time,
-(model - measured) / tolerance, wrapped to (-180, 180] deg first.
+(model - measured) / tolerance, wrapped to (-180, 180] deg first;
+``track``: the bone segment angles' trajectories after touchdown (the
+recorded marker samples up to the objective's track end), the same
+difference / tolerance / sqrt(samples of the segment).
 
 The model's clock starts at the true contact, ``shift`` [s] before the
 recorded touchdown: recorded time t is model time t + shift.
@@ -148,8 +151,29 @@ def angle_residuals(table, params, trial, *, shift_s: float, tolerance_deg: floa
     return np.where(np.isfinite(values), values, PENALTY), labels
 
 
+def track_residuals(table, params, trial, *, shift_s: float, tolerance_deg: float, end_s: float):
+    """Residual array of the bone angles' trajectories and the (segment, time_s) labels, in a fixed order."""
+    model_t = np.asarray(table["time_from_touchdown_s"])
+    times = np.asarray(trial.angle_track_time_s, dtype=float)
+    inside = (times >= -1e-9) & (times <= end_s + 1e-9)
+    bodies = {body.segment: name for name, body in params.bodies.items()
+              if getattr(body, "rides_on", None) is None and getattr(body, "segment", None) is not None}
+    parts, labels = [], []
+    for segment in sorted(s for s in trial.angle_track_deg if s in bodies):
+        measured = np.asarray(trial.angle_track_deg[segment], dtype=float)
+        use = inside & np.isfinite(measured)
+        n = int(use.sum())
+        if n == 0:
+            continue
+        model = np.degrees(np.interp(times[use] + shift_s, model_t, np.asarray(table[f"angle_{bodies[segment]}_rad"])))
+        error = wrap_deg(model - measured[use]) / tolerance_deg / np.sqrt(n)
+        parts.append(np.where(np.isfinite(error), error, PENALTY))
+        labels += [(segment, float(t)) for t in times[use]]
+    return (np.concatenate(parts) if parts else np.zeros(0)), labels
+
+
 def trial_residuals(table, params, trial, *, shift_s: float, objective) -> dict:
-    """{"grf": array, "angles": array} (a channel absent from the objective is empty)."""
+    """{"grf": array, "angles": array, "track": array} (a channel absent from the objective is empty)."""
     windows = rate_weighted_windows(objective.grf_windows, sample_interval_s=trial.sample_interval_s)
     out = {"grf": grf_residuals(table, trial, shift_s=shift_s, windows=windows,
                                 unit_fraction=objective.grf_unit_fraction)}
@@ -158,4 +182,9 @@ def trial_residuals(table, params, trial, *, shift_s: float, objective) -> dict:
                                            tolerance_deg=objective.angle_tolerance_deg)
     else:
         out["angles"] = np.zeros(0)
+    out["track"] = np.zeros(0)
+    if objective.angle_track_tolerance_deg is not None:
+        out["track"], _ = track_residuals(table, params, trial, shift_s=shift_s,
+                                          tolerance_deg=objective.angle_track_tolerance_deg,
+                                          end_s=objective.angle_track_end_s)
     return out

@@ -36,9 +36,12 @@ class FitOptions:
     morris_trajectories: int = settings.FIT_MORRIS_TRAJECTORIES
 
 
-def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_time_s: float) -> TrialData:
+def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_time_s: float,
+                  angle_track_deg=None) -> TrialData:
     """A recorded landing as the engine takes it; refuses a GRF that does not
-    cover 0-100 ms (InputError naming the field, for the adapter to attribute)."""
+    cover 0-100 ms (InputError naming the field, for the adapter to attribute).
+    angle_track_deg: landing_kinematics.json's ``angles_track_deg``
+    ({"time_from_touchdown_s": [...], segment: [...]}, None: no trajectories)."""
     time_s = np.asarray(time_s, dtype=float)
     grf_n = np.asarray(grf_n, dtype=float)
     after = time_s >= -1e-9
@@ -48,8 +51,19 @@ def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_tim
                          covered)
     interval = float(np.median(np.diff(time_s[after])))
     angles = {k: float(v) for k, v in (angles_deg or {}).items() if v is not None and math.isfinite(v)}
+    track_time, track = np.zeros(0), {}
+    if angle_track_deg:
+        track_time = np.asarray(angle_track_deg.get("time_from_touchdown_s") or [], dtype=float)
+        for segment, values in angle_track_deg.items():
+            if segment == "time_from_touchdown_s":
+                continue
+            values = np.array([math.nan if v is None else v for v in values], dtype=float)
+            if values.shape != track_time.shape:
+                raise InputError(None, f"trial {name}: angles_track_deg.{segment}",
+                                 f"{track_time.size} angles, one per time_from_touchdown_s", values.size)
+            track[segment] = values
     return TrialData(name, dict(initial), time_s[after], grf_n[after], angles, angle_time_s=float(angle_time_s),
-                     sample_interval_s=interval)
+                     sample_interval_s=interval, angle_track_time_s=track_time, angle_track_deg=track)
 
 
 def _stage_rows(staged) -> list[dict]:

@@ -24,7 +24,15 @@ coupling starting values and the heel-pad values of the subject model.
    from the measurement, stage 1 and 2 run again; stop when the angles hold
    after stage 2, when a round lowers the GRF cost by less than 1 %, or
    after ``max_rounds``.
-4. Joint refinement (our addition): every parameter of stages 1 and 2
+4. Angle trajectories (our addition, for landings that are not heel-first):
+   the GRF and the angles at 40 ms do not say when a forefoot-first
+   landing's heel comes down, and a fit held to them alone can match one
+   trial's GRF with a foot that never lands flat, a model that then fails on
+   the next trial. Where the landing is not heel-first (``angle_track_landings``
+   "forefoot"; "always" or "never" to choose), every stage also compares the
+   bone segment angles' trajectories over the GRF span (residuals.track_residuals,
+   tolerance ``angle_track_tolerance_deg``).
+5. Joint refinement (our addition): every parameter of stages 1 and 2
    together, against the GRF and the angles at once, with the same priors,
    started from the staged solution. The seed's alternation is a block
    coordinate descent of this objective; with more torque parameters than
@@ -44,6 +52,7 @@ import numpy as np
 
 from model import parameter_value
 from pipeline import settings
+from pipeline.errors import InputError
 from pipeline.fit.engine import fit
 from pipeline.fit.problem import LINEAR, LOG, TIME_SHIFT, FreeParameter, Objective, Prior, time_shift_parameters
 from pipeline.fit.residuals import angle_residuals
@@ -67,6 +76,29 @@ class StagedOptions:
     max_rounds: int = settings.FIT_MAX_ROUNDS
     max_evaluations: int = settings.FIT_MAX_EVALUATIONS
     joint_refinement: bool = True
+    angle_track_tolerance_deg: float = settings.FIT_ANGLE_TRACK_TOLERANCE_DEG
+    angle_track_landings: str = settings.FIT_ANGLE_TRACK_LANDINGS     # forefoot, always or never
+
+
+TRACK_LANDINGS = ("forefoot", "always", "never")
+
+
+def heel_first(trial) -> bool:
+    first = trial.initial.get("first_contact")
+    return "heel" in ([first] if isinstance(first, str) else list(first or []))
+
+
+def track_fields(trials, options: StagedOptions, *, end_s: float) -> dict:
+    """The Objective's angle-trajectory fields for fitting ``trials``: on when every trial has a
+    measured trajectory and the option asks for it (module docstring, item 4), else off ({})."""
+    if options.angle_track_landings not in TRACK_LANDINGS:
+        raise InputError(None, "fit.angle_track_landings", f"one of {', '.join(TRACK_LANDINGS)}",
+                         options.angle_track_landings)
+    wanted = (options.angle_track_landings == "always"
+              or (options.angle_track_landings == "forefoot" and not all(heel_first(t) for t in trials)))
+    if not wanted or not all(t.angle_track_deg for t in trials):
+        return {}
+    return {"angle_track_tolerance_deg": options.angle_track_tolerance_deg, "angle_track_end_s": float(end_s)}
 
 
 @dataclass
@@ -172,9 +204,14 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
     # bounds and priors from the starting (a-priori) values, the same in every stage and round
     torque_free, torque_priors = torque_parameters(params, options)
     coupling_free, coupling_priors = coupling_parameters(params, [], options)    # the shift: below
-    torque_objective = Objective(angle_tolerance_deg=options.angle_tolerance_deg, priors=tuple(torque_priors))
+    track = track_fields([fit_trial], options, end_s=max(end for _, end, _ in options.grf_windows))
+    if track:
+        say(f"angle trajectories of trial {fit_trial.name} fitted over 0-{track['angle_track_end_s'] * 1e3:g} ms "
+            f"(tolerance {track['angle_track_tolerance_deg']:g} deg)")
+    torque_objective = Objective(angle_tolerance_deg=options.angle_tolerance_deg, priors=tuple(torque_priors),
+                                 **track)
     coupling_objective = Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction,
-                                   priors=tuple(coupling_priors))
+                                   priors=tuple(coupling_priors), **track)
     current, best, shifts = params, None, {}
     for round_number in range(1, options.max_rounds + 1):
         stage = {"torque": None}
@@ -220,7 +257,7 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
         say(f"joint refinement: {len(torque_free) + len(coupling_free)} parameters")
         objective = Objective(grf_windows=options.grf_windows, grf_unit_fraction=options.grf_unit_fraction,
                               angle_tolerance_deg=options.angle_tolerance_deg,
-                              priors=tuple(torque_priors + coupling_priors))
+                              priors=tuple(torque_priors + coupling_priors), **track)
         out.joint = fit(current, free=torque_free + coupling_free + time_shift_parameters([fit_trial], starts=shifts),
                         trials=[fit_trial],
                         objective=objective, max_evaluations=options.max_evaluations, progress=say)

@@ -23,6 +23,8 @@ def staged_fit_args(subject):
     windows = " ".join(str(v) for window in fit["grf_windows"] for v in window)
     return (f"--grf-windows {windows} --grf-unit-fraction {fit['grf_unit_fraction']}"
             f" --angle-tolerance-deg {fit['angle_tolerance_deg']} --torque-bound-factor {fit['torque_bound_factor']}"
+            f" --angle-track-landings {fit['angle_track_landings']}"
+            f" --angle-track-tolerance-deg {fit['angle_track_tolerance_deg']}"
             f" --coupling-bound-factor {fit['coupling_bound_factor']} --pad-bound-factor {fit['pad_bound_factor']}"
             f" --max-rounds {fit['max_rounds']} --max-evaluations {fit['max_evaluations']}")
 
