@@ -116,3 +116,41 @@ def test_one_landing_locates_the_residual_and_says_the_data_are_insufficient():
     assert text.endswith("record at least two landings of the same task (one is fitted, the others test it out "
                          "of sample).")
     assert diagnosis["details"]["in_sample"]["trials"].keys() == {"drop01"}
+
+
+def test_a_base_beyond_its_prior_is_refitted_with_the_range_widened():
+    """Round trip: the recordings' heel pad is 6 times stiffer than the a-priori value, beyond the
+    fit's x/3 range. The base stops at the bound and the diagnosis says so; refitted with the range
+    widened (x/9) it finds the pad's constant and leaves no more than the ordinary misfit, which the
+    finding says is a prior that did not fit, not missing physics."""
+    from model import parameter_value, updated
+
+    case = build_case({"name": "T5", "seed": 15, "nuisance": False, "noise_n": 2.0}, trials=2)
+    truth_a = float(parameter_value(case.model, "heel.normal.a"))
+    recorded = [float(parameter_value(case.model, a)) for a in ("heel.normal.a", "metatarsal_heads.normal.a")]
+    apriori = updated(case.model, values={"heel.normal.a": recorded[0] / 6, "metatarsal_heads.normal.a": recorded[1] / 6})
+    context = stage.prepare(apriori, apriori, case.trials, fit_trials=[case.trials[0].name], quiet_n=case.flight_noise_n)
+    ranking = stage.rank(context)
+    assert {"address": "heel.normal.a", "bound": "upper"}.items() <= next(
+        b for b in ranking["base_at_bounds"] if b["address"] == "heel.normal.a").items()
+    widened = ranking["widened_base"]
+    pad = next(p for p in widened["parameters"] if p["address"] == "heel.normal.a")
+    assert pad["upper"] == pytest.approx(9 * truth_a / 6, rel=1e-9) and pad["at_bound"] is None
+    # within 25 %: the truth's couplings are varied too (cases.py) and the pad constant trades off
+    # against them over the 40 evaluations (at the a-priori bound the base was 6 times too soft)
+    assert pad["value"] == pytest.approx(truth_a, rel=0.25)
+    assert widened["rms_percent"] < 0.25 * ranking["base"]["rms_percent"]
+    limits = thresholds(REPO / "pipeline" / "diagnosis" / "calibration.yaml")
+    diagnosis = stage.conclude(ranking, [{"slot": 0, "skipped": "not needed"}], {"slot": "pair", "skipped": "not needed"},
+                               thresholds=limits)
+    assert diagnosis["details"]["widened_base"]["absorbs"] is True
+    assert "the a-priori range did not fit this subject" in diagnosis["finding"]
+
+
+def test_widened_ranges():
+    from pipeline.fit.problem import LINEAR, FreeParameter
+
+    pad = stage.widened(FreeParameter("heel.normal.a", 1e9 / 3, 3e9))
+    assert (pad.lower, pad.upper) == pytest.approx((1e9 / 9, 9e9))
+    torque = stage.widened(FreeParameter("ankle_torque.initial_torque_n_m", -600.0, 600.0, scale=LINEAR))
+    assert (torque.lower, torque.upper) == pytest.approx((-1500.0, 1500.0))

@@ -352,3 +352,12 @@ def test_a_landing_reads_its_trajectories_and_refuses_a_ragged_one(seed):
     assert landing_trial("b", **common).angle_track_deg == {}
     with pytest.raises(InputError, match=r"trial c: angles_track_deg\.foot: expected 2 angles"):
         landing_trial("c", **common, angle_track_deg={"time_from_touchdown_s": [0.0, 0.01], "foot": [-70.0]})
+
+
+def test_a_forefoot_landing_without_trajectories_is_fitted_with_a_warning(seed):
+    start, truth, initial = _forefoot_first(seed)
+    _, trial = _track_trial(truth, initial)
+    staged = staged_fit(start, fit_trial=replace(trial, angle_track_deg={}),
+                        options=StagedOptions(max_rounds=1, max_evaluations=3, joint_refinement=False))
+    assert staged.final.residuals["ff"]["track"].size == 0
+    assert any("no angle trajectories to fit" in w and "rerun the kinematics stage" in w for w in staged.warnings)

@@ -139,6 +139,23 @@ def bounds_sentence(at_bounds: list) -> str:
             "does not fit this subject rather than missing physics.")
 
 
+def widened_sentence(widened_base: dict | None, base: dict, /, *, structure_threshold: float) -> str:
+    """' Refitted with those ranges widened (...), the held-out error goes from A to B %...': said after
+    bounds_sentence (empty when no parameter was at a bound)."""
+    if widened_base is None:
+        return ""
+    ranges = "; ".join(f"{p['address']} {p['lower']:.3g}-{p['upper']:.3g}, fitted {p['value']:.3g}"
+                       + (f" (at the {p['at_bound']} bound again)" if p["at_bound"] else "")
+                       for p in widened_base["parameters"])
+    text = (f" Refitted with those ranges widened ({ranges}), the base's held-out RMS error goes from "
+            f"{base['rms_percent']:.1f} % to {widened_base['rms_percent']:.1f} % of the peak")
+    if widened_base["rms_percent"] <= structure_threshold:
+        return text + (f", within the ordinary misfit ({structure_threshold:.1f} %): the a-priori range did not fit "
+                       "this subject, and no physics needs to be missing.")
+    return text + (f", above the ordinary misfit ({structure_threshold:.1f} %): a wider prior alone does not explain "
+                   "the mismatch.")
+
+
 REMEDY = "record at least two landings of the same task (one is fitted, the others test it out of sample)"
 
 

@@ -20,6 +20,8 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import math
+
 import numpy as np
 
 from model import simulate
@@ -27,14 +29,15 @@ from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.candidates import parameter_intervals
 from pipeline.diagnosis.features import state_features
 from pipeline.diagnosis.generic import generic_gain
-from pipeline.diagnosis.finding import bounds_sentence, finding, insufficient_finding, with_caution
+from pipeline.diagnosis.finding import (bounds_sentence, finding, insufficient_finding, widened_sentence,
+                                        with_caution)
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
 from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_rms, refit
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
-from pipeline.fit.problem import Objective, time_shift_parameters
+from pipeline.fit.problem import LOG, Objective, time_shift_parameters
 from pipeline.fit.staged import StagedOptions, coupling_parameters, shift_only, torque_parameters, track_fields
 from pipeline.fit.uncertainty import bootstrap
 
@@ -48,6 +51,12 @@ SPAN_S = 0.200
 # Why a slot is not refitted with one landing: an in-sample improvement is what any added freedom
 # gives, so a refit could only be judged on a landing it was not fitted to.
 NO_HELD_OUT = "no held-out trial: a candidate cannot be tested out of sample with one landing"
+# A base parameter at a bound of its a-priori range is refitted once with that range widened: a
+# log-scale range start /f .. start x f becomes start /f^2 .. start x f^2 (the heel pad's x/3 becomes
+# x/9, a coupling's x/10 becomes x/100), a linear one (the initial torques, +-600 N m) is stretched
+# WIDEN_LINEAR times about its middle (+-1500 N m: about the largest lumped two-leg joint moment of a
+# landing, 9 N m/kg per leg for an 82 kg subject; ESTIMATE). Wider still is no longer a prior.
+WIDEN_LINEAR = 2.5
 INSUFFICIENT_REASON = ("one landing: no trial is held out, so no candidate can be tested out of sample (the verdict "
                        "rests on held-out errors); the residual is located and the score test ranked on the fitted "
                        "landing only")
@@ -177,7 +186,42 @@ def rank(context: Context) -> dict:
     whiteness = [ljung_box(m["residual_n"] / noise["plate_noise_n"])["p_value"] for m in held.values()]
     base = {**_summary(held), "bic": base_bic, "whiteness_p": float(max(whiteness))}
     base["structure"] = base["rms_percent"]
-    return {**out, "base": base}
+    return {**out, "base": base, "widened_base": widened_base(c, out["base_at_bounds"], base)}
+
+
+def widened(p):
+    """A FreeParameter with its range widened (WIDEN_LINEAR's comment): start /f^2 .. start x f^2 on a
+    log scale (f from its own bounds, about their geometric middle), WIDEN_LINEAR times the span about
+    the middle on a linear one."""
+    from dataclasses import replace
+
+    if p.scale == LOG:
+        middle, half = math.sqrt(p.lower * p.upper), math.sqrt(p.upper / p.lower)
+        return replace(p, lower=middle / half ** 2, upper=middle * half ** 2)
+    middle, half = 0.5 * (p.lower + p.upper), 0.5 * (p.upper - p.lower)
+    return replace(p, lower=middle - WIDEN_LINEAR * half, upper=middle + WIDEN_LINEAR * half)
+
+
+def widened_base(context: Context, at_bounds: list, base: dict, /, *, max_evaluations: int = 40) -> dict | None:
+    """The base refitted from its fit with the ranges of its parameters at a bound widened
+    (:func:`widened`), judged on the held-out trials like a candidate: {parameters: [{address, lower,
+    upper, value, at_bound}], rms_percent, rms_late_percent, peak_percent, trials, reduction,
+    evaluations}. None when no parameter sits at a bound. Reported beside the verdict, which it does
+    not change: whether a wider prior explains the mismatch is the modeller's call (docs/diagnosis.md)."""
+    if not at_bounds or not context.held_out:
+        return None
+    c = context
+    names = {b["address"] for b in at_bounds}
+    free = [widened(p) if p.address in names else p for p in c.free]
+    result = fit(c.base, free=free + time_shift_parameters(c.fit_trials, starts=c.shifts), trials=c.fit_trials,
+                 objective=c.objective, max_evaluations=max_evaluations)
+    held = held_out_metrics(result.params, c.held_out, objective=c.objective, rate_hz=c.rate_hz)
+    summary = {k: v for k, v in _summary(held).items() if k != "series"}
+    parameters = [{"address": p.address, "lower": p.lower, "upper": p.upper,
+                   "value": float(result.values[p.address]), "at_bound": p.bound_reached(result.values[p.address])}
+                  for p in free if p.address in names]
+    return {"parameters": parameters, **summary, "reduction": 1.0 - summary["rms_percent"] / base["rms_percent"],
+            "evaluations": result.n_evaluations}
 
 
 def channels(objective: Objective) -> dict:
@@ -334,9 +378,14 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
         "extension_parameters": None if chosen is None else chosen.get("extension_parameters"),
         "before": _metrics(base), "after": _metrics(chosen) if chosen else None,
         "finding": with_caution(finding(verdict, mismatch, base, thresholds=thresholds)
-                                + bounds_sentence(ranking.get("base_at_bounds") or []), ranking.get("caution")),
+                                + bounds_sentence(ranking.get("base_at_bounds") or [])
+                                + widened_sentence(ranking.get("widened_base"), base,
+                                                   structure_threshold=thresholds["structure_threshold_percent"]),
+                                ranking.get("caution")),
         "details": {
             "reason": verdict["reason"], "thresholds": thresholds,
+            "widened_base": _widened_record(ranking.get("widened_base"),
+                                            structure_threshold=thresholds["structure_threshold_percent"]),
             "before_trials": base["trials"], "after_trials": chosen["trials"] if chosen else None,
             "extension_values": chosen["values"] if chosen else None,
             "remaining_structure": verdict["remaining_structure"],
@@ -350,6 +399,14 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
             "locations": {name: {k: v for k, v in loc.items()} for name, loc in ranking["locations"].items()},
         },
     }
+
+
+def _widened_record(widened_base: dict | None, /, *, structure_threshold: float) -> dict | None:
+    """details.widened_base: the refit with wider priors and whether it leaves no more than the
+    ordinary misfit (``absorbs``: the base's own calibrated structure threshold, the same statistic)."""
+    if widened_base is None:
+        return None
+    return {**widened_base, "absorbs": bool(widened_base["rms_percent"] <= structure_threshold)}
 
 
 def _with_ic(candidate: dict, base: dict) -> dict:

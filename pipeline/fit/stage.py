@@ -21,7 +21,7 @@ from pipeline.fit.engine import fit
 from pipeline.fit.loads import table5
 from pipeline.fit.metrics import SEED_METRICS, grf_metrics
 from pipeline.fit.problem import TrialData
-from pipeline.fit.residuals import rate_weighting_text, segment_angles_deg, wrap_deg
+from pipeline.fit.residuals import rate_weighting_text, segment_angles_deg, track_residuals, wrap_deg
 from pipeline.fit.staged import StagedOptions, shift_only, staged_fit
 from pipeline.fit.uncertainty import bootstrap
 
@@ -115,6 +115,16 @@ def _table2(trial, params, table, shift_s, touchdown_deg) -> list[dict]:
     return rows
 
 
+def track_rms_deg(table, params, trial, *, shift_s: float, end_s: float) -> dict:
+    """segment -> RMS of model - measured bone angle [deg] over the trial's trajectory samples 0-end_s."""
+    values, labels = track_residuals(table, params, trial, shift_s=shift_s, tolerance_deg=1.0, end_s=end_s)
+    out = {}
+    for segment in sorted({seg for seg, _ in labels}):
+        rows = np.array([seg == segment for seg, _ in labels])
+        out[segment] = float(np.sqrt(np.sum(values[rows] ** 2)))      # the residuals carry 1 / sqrt(n)
+    return out
+
+
 def fit_subject(params, /, *, trials, fit_trial: str, touchdown_angles_deg=None, units=None,
                 options: FitOptions = FitOptions(), progress=None) -> dict:
     """Everything the fit stage writes, as data (see docs/data.md, "fit/").
@@ -162,6 +172,9 @@ def fit_subject(params, /, *, trials, fit_trial: str, touchdown_angles_deg=None,
         fine = simulate(own, duration_s=GRF_SPAN_S + 0.005, output_rate_hz=4.0 / trial.sample_interval_s).table
         metrics[trial.name] = grf_metrics(fine["time_from_touchdown_s"], fine["grf_y_n"], trial.time_s,
                                           trial.grf_y_n, shift_s=shifts[trial.name])
+        if trial.angle_track_deg:
+            metrics[trial.name]["angle_track_rms_deg"] = track_rms_deg(fine, own, trial, shift_s=shifts[trial.name],
+                                                                       end_s=GRF_SPAN_S)
         table2_rows += _table2(trial, own, fine, shifts[trial.name], (touchdown_angles_deg or {}).get(trial.name, {}))
     say("sensitivity: one at a time and Morris")
     own = fitted.with_initial(fitted_trial.initial)

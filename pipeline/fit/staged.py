@@ -46,7 +46,7 @@ coupling starting values and the heel-pad values of the subject model.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
@@ -205,6 +205,10 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
     torque_free, torque_priors = torque_parameters(params, options)
     coupling_free, coupling_priors = coupling_parameters(params, [], options)    # the shift: below
     track = track_fields([fit_trial], options, end_s=max(end for _, end, _ in options.grf_windows))
+    if not track and not fit_trial.angle_track_deg and track_fields(
+            [replace(fit_trial, angle_track_deg={"any": ()})], options, end_s=0.0):
+        out.warnings.append(f"trial {fit_trial.name}: not heel-first, but no angle trajectories to fit (a "
+                            "landing_kinematics.json without angles_track_deg: rerun the kinematics stage)")
     if track:
         say(f"angle trajectories of trial {fit_trial.name} fitted over 0-{track['angle_track_end_s'] * 1e3:g} ms "
             f"(tolerance {track['angle_track_tolerance_deg']:g} deg)")

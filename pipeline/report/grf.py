@@ -114,11 +114,13 @@ def metric_rows(summary: dict) -> list:
     for trial, metrics in (summary.get("metrics") or {}).items():
         role = "fitted" if trial == fit_trial else "validation"
         rms = metrics.get("rms_error_percent", {})
+        track = metrics.get("angle_track_rms_deg") or {}
         rows.append((trial, role, fmt.num(metrics.get("peak_grf_error_percent"), 1),
-                     *(fmt.num(rms.get(w), 1) for w in WINDOWS)))
+                     *(fmt.num(rms.get(w), 1) for w in WINDOWS),
+                     ", ".join(f"{segment} {fmt.num(value, 1)}" for segment, value in track.items()) or fmt.MISSING))
     seed = SEED["fit_metrics_percent"]
     rows.append(("seed (Pain & Challis 2006)", "fitted", fmt.num(seed["peak"], 1), fmt.num(seed["0-15"], 0),
-                 fmt.num(seed["0-40"], 0), "not given"))
+                 fmt.num(seed["0-40"], 0), "not given", "not given"))
     return rows
 
 
@@ -206,9 +208,12 @@ def add(doc, subject: SubjectData, run) -> list:
     normalisations = sorted({m.get("normalisation", "") for m in (summary.get("metrics") or {}).values()} - {""})
     shifts = ", ".join(f"{trial} {fmt.num(1e3 * time_shift_s(summary, trial), 2)} ms" for trial in measured)
     doc.table(["trial", "role", "peak GRF error (%)", "RMS error 0-15 ms (%)", "RMS error 0-40 ms (%)",
-               "RMS error 0-100 ms (%)"], metric_rows(summary), title="Fit metrics beside the seed's",
+               "RMS error 0-100 ms (%)", "bone angle RMS error 0-100 ms (deg)"], metric_rows(summary),
+              title="Fit metrics beside the seed's",
               note="Normalisation: " + ("; ".join(normalisations) if normalisations else "not stated by the fit stage")
-                   + f". Fitted touchdown shift (model contact before the plate's threshold crossing): {shifts}.")
+                   + f". Fitted touchdown shift (model contact before the plate's threshold crossing): {shifts}."
+                   + " Bone angles: model against the low-passed markers at each marker sample; fitted only where"
+                     " the landing is not heel-first (fit.angle_track_landings), reported wherever measured.")
     doc.table(["trial", "measured peak (BW)", "wobbling (BW)", "rigid (BW)", "rigid legs (BW)"],
               peak_rows(subject, measured), title="Peak vertical GRF over 0-100 ms",
               note="Model peaks from each trial's own simulation, divided by the model's body weight.")
