@@ -144,7 +144,7 @@ def widened_sentence(widened_base: dict | None, base: dict, /, *, structure_thre
     bounds_sentence (empty when no parameter was at a bound)."""
     if widened_base is None:
         return ""
-    ranges = "; ".join(f"{p['address']} {p['lower']:.3g}-{p['upper']:.3g}, fitted {p['value']:.3g}"
+    ranges = "; ".join(f"{p['address']} {p['lower']:.3g} to {p['upper']:.3g}, fitted {p['value']:.3g}"
                        + (f" (at the {p['at_bound']} bound again)" if p["at_bound"] else "")
                        for p in widened_base["parameters"])
     text = (f" Refitted with those ranges widened ({ranges}), the base's held-out RMS error goes from "
