@@ -148,7 +148,8 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
     results: list = [None] * len(packed)
     groups: dict = {}
     for i, item in enumerate(packed):
-        key = tuple(a.shape for a in item.arrays) + (tuple(item.arrays[5]),)
+        # same shapes, kinds and states per component (a reflex's lag states exist only when it is on)
+        key = tuple(a.shape for a in item.arrays) + (tuple(item.arrays[5]), tuple(item.arrays[8]))
         groups.setdefault(key, []).append(i)
     chunks = []
     for indices in groups.values():

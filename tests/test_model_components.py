@@ -53,13 +53,22 @@ def test_torque_generator_law():
     pos = body_states([[0.0, 0.0, 0.3], [0.0, 0.0, 0.5]])      # proximal, distal
     vel = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 3.0]])
     k, c, tau0, reference = 400.0, 2.0, 15.0, 0.1
-    p = np.array([0.0, 1.0, k, c, tau0, reference, 0.0, 0.0, 1.0])     # no activation ramp
+    p = np.array([0.0, 1.0, k, c, tau0, reference, 0.0, 0.0, 1.0, 0.0, 0.03])     # no ramp, no reflex
     wrench, out = np.zeros((2, 3)), np.zeros(1)
     energy, _ = torque_generator.kernel(p, 0.0, pos, vel, np.zeros(0), wrench, np.zeros(0), out)
     expected = tau0 - k * (0.2 - reference) - c * 2.0
     assert out[0] == pytest.approx(expected)
     assert wrench[1, 2] == pytest.approx(expected) and wrench[0, 2] == pytest.approx(-expected)
     assert energy == pytest.approx(0.5 * k * 0.1 ** 2)
+    # the reflex: -G z2 added, its two lags of D/2 driven by the joint rate (2 rad/s here)
+    gain, delay, z1, z2 = 30.0, 0.04, 0.5, 0.2
+    reflex = p.copy()
+    reflex[9], reflex[10] = gain, delay
+    wrench, out, dxs = np.zeros((2, 3)), np.zeros(1), np.zeros(2)
+    _, power = torque_generator.kernel(reflex, 0.0, pos, vel, np.array([z1, z2]), wrench, dxs, out)
+    assert out[0] == pytest.approx(expected - gain * z2)
+    assert dxs == pytest.approx([(2.0 - z1) / (delay / 2), (z1 - z2) / (delay / 2)])
+    assert power == pytest.approx((expected - gain * z2 + k * 0.1) * 2.0)     # all but the spring's share
 
 
 @pytest.mark.parametrize("rest", [(0.0, 0.0), (0.08, -0.05)])
@@ -169,7 +178,7 @@ def test_torque_activation_ramps_from_its_touchdown_fraction(t, scale):
     pos = body_states([[0.0, 0.0, 0.3], [0.0, 0.0, 0.5]])
     vel = np.array([[0.0, 0.0, 1.0], [0.0, 0.0, 3.0]])
     k, c, tau0, reference = 400.0, 2.0, 15.0, 0.1
-    p = np.array([0.0, 1.0, k, c, tau0, reference, 0.0, 0.02, 0.3])    # ramp 20 ms from 30 %
+    p = np.array([0.0, 1.0, k, c, tau0, reference, 0.0, 0.02, 0.3, 0.0, 0.03])    # ramp 20 ms from 30 %, no reflex
     out = np.zeros(1)
     energy, power = torque_generator.kernel(p, t, pos, vel, np.zeros(0), np.zeros((2, 3)), np.zeros(0), out)
     full = tau0 - k * (0.2 - reference) - c * 2.0

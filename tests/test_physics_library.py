@@ -12,7 +12,7 @@ import yaml
 
 from model import parameter_value
 from model.errors import ParameterError
-from model.library import EXTENSIONS, apply_all, measure_extension, measure_signature
+from model.library import ENTRIES, EXTENSIONS, NOT_YET_CANDIDATES, apply_all, measure_extension, measure_signature
 from model.library.report import markdown, page_section
 from model.simulation import simulate
 
@@ -39,16 +39,16 @@ def base_tight():
 @pytest.fixture(scope="module")
 def measured():
     """Every extension's signature records, measured once for the module."""
-    return {name: measure_extension(extension, seed_mapping()) for name, extension in EXTENSIONS.items()}
+    return {name: measure_extension(extension, seed_mapping()) for name, extension in ENTRIES.items()}
 
 
-@pytest.mark.parametrize("name", sorted(EXTENSIONS))
+@pytest.mark.parametrize("name", sorted(ENTRIES))
 def test_size_zero_is_the_base_model(name, base_tight):
     """Every column of the base table, to round-off. The ideal plate keeps its
     (unmoving) observer states, which enter the integrator's error norm and so
     change its step sequence: there round-off is that of two step sequences at
     rtol 1e-10 through a landing with friction stick-slip, about 1e-8 of a peak."""
-    extension = EXTENSIONS[name]
+    extension = ENTRIES[name]
     table = simulate(extension.apply(seed_mapping(), **{extension.size: 0.0}), **TIGHT).table
     tolerance = 1e-6 if name == "plate_dynamics" else 1e-9
     for column in base_tight.columns:
@@ -62,17 +62,17 @@ def test_a_small_added_body_converges_to_the_base(name, base_tight):
     """Halving the mass tenfold shrinks the change tenfold (to first order), towards nothing."""
     changes = []
     for mass_kg in (0.5, 0.05):
-        table = simulate(EXTENSIONS[name].apply(seed_mapping(), mass_kg=mass_kg), **TIGHT).table
+        table = simulate(ENTRIES[name].apply(seed_mapping(), mass_kg=mass_kg), **TIGHT).table
         changes.append(np.abs(table.grf_y_n - base_tight.grf_y_n).max())
     assert changes[1] < 0.2 * changes[0]
     assert changes[1] < 1e-3 * base_tight.grf_y_n.max()
 
 
-@pytest.mark.parametrize("name", sorted(EXTENSIONS))
+@pytest.mark.parametrize("name", sorted(ENTRIES))
 def test_energy_balance_at_the_default_size(name):
     """Kinetic + potential + elastic + dissipated constant, as for the base model
     (tests/test_model_physics.py), with the extension at its defaults."""
-    result = simulate(EXTENSIONS[name].apply(seed_mapping()), **TIGHT)
+    result = simulate(ENTRIES[name].apply(seed_mapping()), **TIGHT)
     table = result.table
     assert result.ok, result.flags
     energy = total_energy(table)
@@ -98,7 +98,7 @@ def test_bottoming_stores_what_it_takes():
     """The bottoming term is conservative: in an undamped landing it dissipates
     nothing, yet it carries force (the pad compresses less)."""
     base = simulate(undamped_seed(), **TIGHT).table
-    table = simulate(EXTENSIONS["heel_pad_bottoming"].apply(undamped_seed()), **TIGHT).table
+    table = simulate(ENTRIES["heel_pad_bottoming"].apply(undamped_seed()), **TIGHT).table
     scale = table.energy_kinetic_j.iloc[0]
     assert np.max(np.abs(table.energy_dissipated_j)) < 1e-8 * scale
     mechanical = total_energy(table)
@@ -108,7 +108,7 @@ def test_bottoming_stores_what_it_takes():
 
 def test_hysteresis_dissipates_in_an_otherwise_lossless_landing():
     """Unloading softer than loading loses energy even with every damper off, and the balance holds."""
-    table = simulate(EXTENSIONS["heel_pad_hysteresis"].apply(undamped_seed()), **TIGHT).table
+    table = simulate(ENTRIES["heel_pad_hysteresis"].apply(undamped_seed()), **TIGHT).table
     energy = total_energy(table)
     assert table.energy_dissipated_j.iloc[-1] > 0.05 * table.energy_kinetic_j.iloc[0]
     assert np.max(np.abs(energy - energy[0])) < 1e-6 * table.energy_kinetic_j.iloc[0]
@@ -117,7 +117,7 @@ def test_hysteresis_dissipates_in_an_otherwise_lossless_landing():
 @pytest.mark.parametrize("name", sorted(ADDS_A_BODY))
 def test_an_added_body_conserves_mass_and_the_upper_body_centre_of_mass(name):
     mapping = seed_mapping()
-    extended = EXTENSIONS[name].apply(mapping)
+    extended = ENTRIES[name].apply(mapping)
     body = ADDS_A_BODY[name]
 
     def mass_and_moment(bodies):
@@ -143,7 +143,7 @@ def test_an_added_body_oscillates_at_its_frequency_and_sags_by_g_over_omega_squa
     mapping = seed_mapping()
     mapping["initial"]["drop_height_m"] = 0.0
     mapping["initial"]["angles_deg"]["trunk"] = 180.0
-    extended = EXTENSIONS[name].apply(mapping, frequency_hz=frequency_hz, damping_ratio=zeta)
+    extended = ENTRIES[name].apply(mapping, frequency_hz=frequency_hz, damping_ratio=zeta)
     locked = ("foot_x_m", "foot_y_m", "angle_foot_rad", "angle_shank_rad", "angle_thigh_rad", "angle_trunk_rad")
     table = simulate(extended, duration_s=1.0, output_rate_hz=2000.0, locked_coordinates=locked, **TIGHT).table
     body = ADDS_A_BODY[name]
@@ -154,9 +154,9 @@ def test_an_added_body_oscillates_at_its_frequency_and_sags_by_g_over_omega_squa
     assert record["frequency_hz"] == pytest.approx(frequency_hz * math.sqrt(1 - zeta ** 2), rel=0.01)
 
 
-@pytest.mark.parametrize("name", sorted(EXTENSIONS))
+@pytest.mark.parametrize("name", sorted(ENTRIES))
 def test_the_written_signature_is_what_a_simulation_measures(name, measured):
-    written = EXTENSIONS[name].signature
+    written = ENTRIES[name].signature
     record = measured[name][written.signal]
     assert record["sign"] == written.sign
     assert 1000 * record["peak_time_s"] == pytest.approx(written.peak_ms, abs=max(1.0, 0.1 * written.peak_ms))
@@ -187,13 +187,13 @@ def test_measure_signature_on_a_known_signal():
     assert measure_signature(t, np.zeros_like(t))["sign"] == 0
 
 
-@pytest.mark.parametrize("name", sorted(EXTENSIONS))
+@pytest.mark.parametrize("name", sorted(ENTRIES))
 def test_apply_leaves_its_input_alone_and_names_what_it_added(name):
     mapping = seed_mapping()
     before = copy.deepcopy(mapping)
-    extended = EXTENSIONS[name].apply(mapping)
+    extended = ENTRIES[name].apply(mapping)
     assert mapping == before
-    addresses = EXTENSIONS[name].addresses(extended)
+    addresses = ENTRIES[name].addresses(extended)
     assert addresses
     for address in addresses:
         parameter_value(simulate(extended, duration_s=0.001).params, address)      # each one exists
@@ -210,7 +210,7 @@ def test_apply_leaves_its_input_alone_and_names_what_it_added(name):
 ])
 def test_a_bad_value_is_one_line_naming_extension_and_parameter(name, values, message):
     with pytest.raises(ParameterError, match=message) as caught:
-        EXTENSIONS[name].apply(seed_mapping(), **values)
+        ENTRIES[name].apply(seed_mapping(), **values)
     assert "\n" not in str(caught.value)
 
 
@@ -228,13 +228,13 @@ def _without(type_name):
     ("torque_onset", lambda: _without("torque_generator"),
      r"^components: expected a torque generator \(torque_onset needs it\)"),
     ("heel_pad_bottoming", lambda: _without("contact"), r"^components: expected a contact"),
-    ("viscera", lambda: EXTENSIONS["viscera"].apply(seed_mapping()), r"^viscera: expected a base without viscera"),
-    ("plate_dynamics", lambda: EXTENSIONS["plate_dynamics"].apply(seed_mapping()),
+    ("viscera", lambda: ENTRIES["viscera"].apply(seed_mapping()), r"^viscera: expected a base without viscera"),
+    ("plate_dynamics", lambda: ENTRIES["plate_dynamics"].apply(seed_mapping()),
      r"^force_plate: expected a base without force_plate"),
 ])
 def test_what_the_base_lacks_is_one_line(name, base, message):
     with pytest.raises(ParameterError, match=message):
-        EXTENSIONS[name].apply(base())
+        ENTRIES[name].apply(base())
 
 
 def test_an_added_body_heavier_than_the_trunk_soft_tissue_is_refused():
@@ -242,7 +242,7 @@ def test_an_added_body_heavier_than_the_trunk_soft_tissue_is_refused():
     mapping["bodies"]["trunk_soft"]["mass_kg"] = 8.0
     with pytest.raises(ParameterError, match=r"^arm_mass\.mass_kg: expected less than the trunk soft tissue's 8 kg "
                                              r"\(bodies\.trunk_soft\.mass_kg\)"):
-        EXTENSIONS["arm_mass"].apply(mapping, mass_kg=9.0)
+        ENTRIES["arm_mass"].apply(mapping, mass_kg=9.0)
 
 
 def test_extensions_combine():
@@ -261,8 +261,37 @@ def test_plate_dynamics_records_a_lagging_force_and_leaves_the_body_alone():
     """The recorded GRF differs from the true contact force; the true force, the
     motion and the energies are the base model's to within the integrator's tolerance."""
     base = simulate(seed_mapping(), **TIGHT).table
-    table = simulate(EXTENSIONS["plate_dynamics"].apply(seed_mapping()), **TIGHT).table
+    table = simulate(ENTRIES["plate_dynamics"].apply(seed_mapping()), **TIGHT).table
     peak = base.grf_y_n.max()
     np.testing.assert_allclose(table.grf_contact_y_n, base.grf_y_n, atol=1e-6 * peak)
     np.testing.assert_allclose(table.angle_trunk_rad, base.angle_trunk_rad, atol=1e-9)
     assert np.abs(table.grf_y_n - table.grf_contact_y_n).max() > 0.05 * peak
+
+
+def test_the_diagnosis_tries_every_entry_but_those_it_has_no_threshold_for():
+    assert set(EXTENSIONS) | set(NOT_YET_CANDIDATES) == set(ENTRIES)
+    assert not set(EXTENSIONS) & set(NOT_YET_CANDIDATES)
+    calibration = yaml.safe_load((ROOT / "pipeline" / "diagnosis" / "calibration.yaml").read_text())
+    assert set(calibration["reduction_thresholds"]) - {"pair"} == set(EXTENSIONS)
+
+
+def test_the_reflex_resists_the_rotation_after_its_delay():
+    """stretch_reflex: nothing changes before the delay has let the stretch through (two lags of D/2:
+    under 1 % of the reflex's effect in the first D/4), and afterwards the knee flexes less."""
+    base = simulate(seed_mapping(), **TIGHT).table
+    extended = simulate(ENTRIES["stretch_reflex"].apply(seed_mapping(), gain_n_m_s_per_rad=50.0, delay_s=0.04),
+                        **TIGHT).table
+    change = (extended.joint_angle_knee_rad - base.joint_angle_knee_rad).to_numpy()
+    t = base.time_from_touchdown_s.to_numpy()
+    assert np.max(np.abs(change[t <= 0.01])) < 0.01 * np.max(np.abs(change))
+    assert change[-1] < 0 and np.argmax(np.abs(change)) > np.searchsorted(t, 0.04)
+
+
+def test_a_batch_mixing_sets_with_and_without_the_reflex_states_integrates_each_as_alone():
+    from model import simulate_batch
+
+    sets = [seed_mapping(), ENTRIES["stretch_reflex"].apply(seed_mapping()), seed_mapping()]
+    batch = simulate_batch(sets, duration_s=0.05, output_rate_hz=2000.0, threads=2)
+    for mapping, result in zip(sets, batch):
+        alone = simulate(mapping, duration_s=0.05, output_rate_hz=2000.0)
+        assert np.array_equal(result.table.grf_y_n.to_numpy(), alone.table.grf_y_n.to_numpy())

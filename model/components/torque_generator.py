@@ -13,8 +13,16 @@ kink): the torque reaches full strength only T = ``activation_ramp_s`` after
 touchdown (electromechanical delay), starting from the fraction p =
 ``activation_at_touchdown`` (pre-activation). T = 0 (the default): A = 1.
 
+Stretch reflex (off by default, model/library/stretch_reflex.py): a torque
+-G z added from touchdown, z the joint's angular velocity delayed by
+``reflex_delay_s`` D, the delay approximated by two first-order lags of D/2
+each (z1' = (dtheta/dt - z1) / (D/2), z' = (z1 - z) / (D/2), both zero at
+touchdown, so the reflex answers only the rotation after contact). Its two
+states exist only when the gain G = ``reflex_gain_n_m_s_per_rad`` > 0, so the
+base integrates exactly as before.
+
 Energy: the spring part stores 1/2 k (theta - theta_ref)^2; tau0 (active torque),
-the damper and the torque missing while A < 1 are non-conservative.
+the damper, the reflex and the torque missing while A < 1 are non-conservative.
 """
 from __future__ import annotations
 
@@ -29,7 +37,8 @@ from model.validation import mapping, number, only_keys, optional_number
 
 KIND = 1
 _KEYS = ("type", "joint", "stiffness_n_m_per_deg", "damping_n_m_s_per_deg", "initial_torque_n_m",
-         "reference_angle_deg", "onset_s", "activation_ramp_s", "activation_at_touchdown")
+         "reference_angle_deg", "onset_s", "activation_ramp_s", "activation_at_touchdown",
+         "reflex_gain_n_m_s_per_rad", "reflex_delay_s")
 
 
 @dataclass(frozen=True)
@@ -43,6 +52,8 @@ class TorqueGenerator(Component):
     onset_s: float = 0.0
     activation_ramp_s: float = 0.0              # T [s]; 0: full strength from touchdown
     activation_at_touchdown: float = 1.0        # p [-], the fraction of the torque present at touchdown
+    reflex_gain_n_m_s_per_rad: float = 0.0      # G; 0: no reflex (and no states)
+    reflex_delay_s: float = 0.03                # D
     type_name = "torque_generator"
 
     @classmethod
@@ -70,6 +81,9 @@ class TorqueGenerator(Component):
             activation_ramp_s=number(value.get("activation_ramp_s", 0.0), f"{path}.activation_ramp_s",
                                      sign="non-negative"),
             activation_at_touchdown=fraction,
+            reflex_gain_n_m_s_per_rad=number(value.get("reflex_gain_n_m_s_per_rad", 0.0),
+                                             f"{path}.reflex_gain_n_m_s_per_rad", sign="non-negative"),
+            reflex_delay_s=number(value.get("reflex_delay_s", 0.03), f"{path}.reflex_delay_s", sign="positive"),
         )
 
     def to_mapping(self) -> dict:
@@ -81,7 +95,8 @@ class TorqueGenerator(Component):
                 "reference_angle_deg": (None if self.reference_angle_rad is None
                                         else math.degrees(self.reference_angle_rad)),
                 "onset_s": self.onset_s, "activation_ramp_s": self.activation_ramp_s,
-                "activation_at_touchdown": self.activation_at_touchdown}
+                "activation_at_touchdown": self.activation_at_touchdown,
+                "reflex_gain_n_m_s_per_rad": self.reflex_gain_n_m_s_per_rad, "reflex_delay_s": self.reflex_delay_s}
 
     def pack(self, assembly) -> PackedComponent:
         proximal_body, distal_body = assembly.params.plan.joints[self.joint]
@@ -95,7 +110,9 @@ class TorqueGenerator(Component):
             kind=KIND, label=self.label,
             params=(float(proximal), float(distal), self.stiffness_n_m_per_rad,
                     self.damping_n_m_s_per_rad, self.initial_torque_n_m, reference, self.onset_s,
-                    self.activation_ramp_s, self.activation_at_touchdown),
+                    self.activation_ramp_s, self.activation_at_touchdown, self.reflex_gain_n_m_s_per_rad,
+                    self.reflex_delay_s),
+            initial_states=(0.0, 0.0) if self.reflex_gain_n_m_s_per_rad > 0.0 else (),
             outputs=(f"torque_{self.joint}_n_m",))
 
 
@@ -119,6 +136,12 @@ def kernel(p, t, pos, vel, xs, wrench, dxs, out):
         if t < ramp:                            # never true when off (ramp 0): the base pays nothing
             s = t / ramp
             tau *= p[8] + (1.0 - p[8]) * s * s * (3.0 - 2.0 * s)
+    gain = p[9]
+    if gain > 0.0:                              # never true when off: no states, the base pays one test
+        lag = 0.5 * p[10]
+        dxs[0] = (rate - xs[0]) / lag
+        dxs[1] = (xs[0] - xs[1]) / lag
+        tau -= gain * xs[1]
     wrench[distal, 2] += tau
     wrench[proximal, 2] -= tau
     out[0] = tau

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import yaml
 
-from model.library import EXTENSIONS
+from model.library import ENTRIES, NOT_YET_CANDIDATES
 from model.library.signature import MEASUREMENT, SIGNALS, measure_extension
 
 SEED = Path(__file__).resolve().parents[1] / "params" / "pain_challis_2006.yaml"
@@ -56,10 +56,12 @@ def markdown(base_path=SEED, measured=None) -> str:
              "simulation ends]; sign at the peak; frequency of "
              "the change's oscillation in the window; size: peak |change| over the base signal's largest "
              "excursion.", ""]
-    for name, extension in EXTENSIONS.items():
+    for name, extension in ENTRIES.items():
         records = measured[name] if measured is not None else measure_extension(extension, seed)
         written = extension.signature
-        lines += [f"### `{name}`", "", extension.description, "", *_parameters(extension, seed), "",
+        status = ([f"Not yet tried by the diagnosis: {NOT_YET_CANDIDATES[name]}.", ""]
+                  if name in NOT_YET_CANDIDATES else [])
+        lines += [f"### `{name}`", "", extension.description, "", *status, *_parameters(extension, seed), "",
                   f"Signature: {written.summary}", "",
                   "| signal | window [ms] | peak [ms] | sign | frequency [Hz] | size [%] |", "|---|---|---|---|---|---|"]
         for signal in SIGNALS:

@@ -103,6 +103,12 @@ def free_parameters(name: str, params) -> list[FreeParameter]:
                               tied=tuple(f"{t}.activation_ramp_s" for t in torques[1:])),
                 FreeParameter(f"{torques[0]}.activation_at_touchdown", 0.0, 0.99, scale=LINEAR, stage="extension",
                               tied=tuple(f"{t}.activation_at_touchdown" for t in torques[1:]))]
+    if name == "stretch_reflex":
+        torques = _labels(params, "torque_generator")
+        return [FreeParameter(f"{torques[0]}.reflex_gain_n_m_s_per_rad", 0.5, 200.0, scale=LOG, stage="extension",
+                              tied=tuple(f"{t}.reflex_gain_n_m_s_per_rad" for t in torques[1:])),
+                FreeParameter(f"{torques[0]}.reflex_delay_s", 0.01, 0.1, scale=LINEAR, stage="extension",
+                              tied=tuple(f"{t}.reflex_delay_s" for t in torques[1:]))]
     if name == "cubic_coupling":
         couplings = _labels(params, "soft_tissue_coupling")
         main = main_coupling(params)
@@ -151,6 +157,10 @@ def read_back(name: str, params) -> dict:
         torque = _labels(params, "torque_generator")[0]
         return {"delay_s": value(f"{torque}.activation_ramp_s"),
                 "at_touchdown_fraction": value(f"{torque}.activation_at_touchdown")}
+    if name == "stretch_reflex":
+        torque = _labels(params, "torque_generator")[0]
+        return {"gain_n_m_s_per_rad": value(f"{torque}.reflex_gain_n_m_s_per_rad"),
+                "delay_s": value(f"{torque}.reflex_delay_s")}
     if name == "cubic_coupling":
         main = main_coupling(params)
         return {"stiffening": value(f"{main}.axial.k3_n_per_m3") * REFERENCE_DISPLACEMENT_M ** 2
