@@ -9,7 +9,7 @@ import pytest
 from benchmarks.diagnosis.__main__ import progress_line
 from benchmarks.diagnosis.run import code_fingerprint
 from benchmarks.diagnosis.score import load_records
-from benchmarks.diagnosis.suite import all_cases, jobs, load
+from benchmarks.diagnosis.suite import every_case, all_cases, jobs, load
 
 
 def _write(folder, case, arm, code):
@@ -46,11 +46,18 @@ def test_seed_ranges_do_not_overlap():
 
 
 def test_every_subset_is_made_of_the_full_suites_cases():
+    """A heel-first subset's cases are the full suite's; a forefoot subset's are the same seeds and
+    effects under names of their own, never a heel-first case's name."""
     full = all_cases()
-    for name in load()["subsets"]:
+    for name, subset in load()["subsets"].items():
+        forefoot = subset.get("landing", "heel") == "forefoot"
         for case_name, spec in all_cases(subset=name).items():
-            assert full[case_name]["seed"] == spec["seed"]
-            assert full[case_name].get("extension") == spec.get("extension")
+            assert (case_name in full) != forefoot
+            same = case_name.replace("-ff-", "-") if forefoot else case_name
+            assert full[same]["seed"] == spec["seed"]
+            assert full[same].get("extension") == spec.get("extension")
+            assert spec.get("landing", "heel") == ("forefoot" if forefoot else "heel")
+    assert set(all_cases()) < set(every_case())
 
 
 def test_every_case_with_an_effect_has_an_oracle_arm_and_the_nulls_do_not():
@@ -138,3 +145,23 @@ def test_every_case_landing_is_a_touchdown_its_a_priori_model_can_start_from():
     case = build(_spec("fin-sweep-viscera-z1-r1"))
     for trial in case.trials:
         pack(case.model.with_initial(trial.initial))        # raises ParameterError if it cannot start
+
+
+def test_a_forefoot_case_lands_on_the_forefoot_and_records_its_trajectories():
+    from benchmarks.diagnosis.cases import MARKER_RATE_HZ, build_case
+    from pipeline.fit.staged import StagedOptions, track_fields
+
+    heel = build_case({"name": "h", "seed": 20001, "nuisance": True}, trials=1)
+    fore = build_case({"name": "f", "seed": 20001, "nuisance": True, "landing": "forefoot"}, trials=1)
+    assert fore.answer["landing"] == "forefoot" and heel.answer["landing"] == "heel"
+    trial = fore.trials[0]
+    assert trial.initial["first_contact"] == "metatarsal_heads"
+    assert -75.0 < trial.initial["angles_deg"]["foot"] < -65.0
+    # 240 Hz over the 0.2 s span, every segment; the fit takes them for this landing only
+    assert trial.angle_track_time_s.size == int(0.2 * MARKER_RATE_HZ) + 1
+    assert sorted(trial.angle_track_deg) == ["foot", "shank", "thigh", "trunk"]
+    assert track_fields(fore.trials, StagedOptions(), end_s=0.1) and not track_fields(heel.trials, StagedOptions(),
+                                                                                       end_s=0.1)
+    # the foot turns onto the heel: flatter by the end of the span than at touchdown
+    foot = trial.angle_track_deg["foot"]
+    assert foot[-1] < foot[0] - 10.0

@@ -19,6 +19,15 @@ The answer of a case with an effect also carries its size in the GRF (``answer["
 first landing, noise-free, the truth with and without the effect (same touchdown state): the change
 of the peak vertical GRF and the RMS of the change over 0-200 ms, both in body weights.
 
+``landing: forefoot`` (default ``heel``): every landing touches down on the
+metatarsal heads, the foot 22 deg short of flat and rotating onto the heel at
+300 deg/s (about OpenCap's drop jumps); with the seed's ankle the heel comes
+down about 110 ms later, inside the diagnosis span. Every trial also carries
+the bone angles' trajectories at the seed's 240 Hz marker rate (the fit uses
+them where the landing is not heel-first), with the angles' bias and 0.3 deg
+noise drawn from a generator of their own, so a heel-first case's draws, and
+so its data, are what they were before trajectories existed.
+
 The nuisance (drawn from the case's seed, ``nuisance: true``): the contact
 exponent b of both pads in 2.8-3.2 (the model keeps 3: x^b changes shape, not
 scale), friction coefficient 0.5-1.1 and friction stiffness x/2 (model: 0.8
@@ -140,11 +149,30 @@ def add_out_of_library(mapping, kind: str) -> None:
                damping_ratio=damping, rest=rest, length_m=length)
 
 
+SPIN_DEG_PER_S = {"heel": {"foot": 10.0, "shank": -15.0, "thigh": -20.0, "trunk": 25.0},
+                  "forefoot": {"foot": 300.0, "shank": -15.0, "thigh": -20.0, "trunk": 25.0}}
+FOREFOOT_ANGLE_DEG = -70.0      # the foot at touchdown (seed's heel-first: -92 deg, flat at -90)
+MARKER_RATE_HZ = 240.0          # seed Methods
+TRACK_NOISE_DEG = 0.3           # as the angles at 40 ms
+
+
+def nominal_touchdown(nominal: dict, landing: str) -> dict:
+    """The seed's touchdown state for a ``landing`` (heel: as it is; forefoot: module docstring)."""
+    if landing == "heel":
+        return nominal
+    if landing != "forefoot":
+        raise ValueError(f"landing: expected heel or forefoot, got {landing!r}")
+    out = copy.deepcopy(nominal)
+    out["first_contact"] = "metatarsal_heads"
+    out["angles_deg"] = {**out["angles_deg"], "foot": FOREFOOT_ANGLE_DEG}
+    return out
+
+
 def _touchdown(rng, nominal) -> dict:
     """One trial's touchdown state around the seed's (angles +-0.5 deg, velocities, speed +-1 %)."""
     initial = copy.deepcopy(nominal)
     initial["angles_deg"] = {k: v + float(rng.normal(0, 0.5)) for k, v in nominal["angles_deg"].items()}
-    spin = {"foot": 10.0, "shank": -15.0, "thigh": -20.0, "trunk": 25.0}
+    spin = SPIN_DEG_PER_S["heel" if nominal.get("first_contact", "heel") == "heel" else "forefoot"]
     initial["angular_velocities_deg_per_s"] = {k: spin[k] + float(rng.normal(0, 2.0)) for k in spin}
     initial["drop_height_m"] = float(nominal["drop_height_m"] * (1 + rng.normal(0, 0.01)) ** 2)
     return initial
@@ -182,7 +210,19 @@ def _record(time_fine, grf_fine, *, rng, cutoff_hz, noise_n):
     offset = int(rng.integers(1, step))        # true contact 1..9 fine samples before the plate's first sample
     samples = np.arange(offset, len(time_fine), step)
     time = time_fine[samples] - time_fine[offset]
-    return time, grf_fine[samples] + rng.normal(0.0, noise_n, samples.size)
+    return time, grf_fine[samples] + rng.normal(0.0, noise_n, samples.size), float(time_fine[offset])
+
+
+def _track(table, truth_params, *, contact_offset_s: float, bias: dict, rng) -> tuple:
+    """The bone angles' trajectories as markers record them: at MARKER_RATE_HZ from the plate's
+    touchdown to the diagnosis span, on the plate's clock (the truth's contact ``contact_offset_s``
+    earlier), with the segments' ``bias`` and TRACK_NOISE_DEG noise [deg]."""
+    times = np.arange(0.0, EFFECT_SPAN_S + 1e-9, 1.0 / MARKER_RATE_HZ)
+    model_t = table["time_from_touchdown_s"].to_numpy()
+    bodies = {b.segment: n for n, b in truth_params.bodies.items() if getattr(b, "rides_on", None) is None}
+    track = {s: np.degrees(np.interp(times + contact_offset_s, model_t, table[f"angle_{bodies[s]}_rad"].to_numpy()))
+             + bias.get(s, 0.0) + rng.normal(0.0, TRACK_NOISE_DEG, times.size) for s in SEGMENTS}
+    return times, track
 
 
 EFFECT_SPAN_S = 0.200     # the diagnosis span
@@ -226,13 +266,18 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
         nuisance["amplifier_cutoff_hz"] = None    # the extension holds the plate's own amplifier
     truth_params = parse_parameters(truth)
     model = parse_parameters(nominal)
+    landing = spec.get("landing", "heel")
+    answer["landing"] = landing
+    touchdown = nominal_touchdown(nominal["initial"], landing)
+    track_rng = np.random.default_rng([int(spec["seed"]), 240])
     out, flight = [], []
     for k in range(trials):
-        initial = _startable_touchdown(rng, nominal["initial"], truth_params, model, nuisance["angle_bias_deg"])
+        initial = _startable_touchdown(rng, touchdown, truth_params, model, nuisance["angle_bias_deg"])
         result = simulate(truth_params.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ)
         table = result.table
-        time, grf = _record(table["time_from_touchdown_s"].to_numpy(), table["grf_y_n"].to_numpy(), rng=rng,
-                            cutoff_hz=nuisance["amplifier_cutoff_hz"], noise_n=answer["noise_n"])
+        time, grf, contact_offset_s = _record(table["time_from_touchdown_s"].to_numpy(), table["grf_y_n"].to_numpy(),
+                                              rng=rng, cutoff_hz=nuisance["amplifier_cutoff_hz"],
+                                              noise_n=answer["noise_n"])
         angles = segment_angles_deg(table, truth_params, ANGLE_TIME_S)
         bias = nuisance["angle_bias_deg"]
         measured = {s: angles[(s, "bone")] + bias.get(s, 0.0) + float(rng.normal(0, 0.3)) for s in SEGMENTS}
@@ -240,7 +285,9 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
         seen["angles_deg"] = {s: v + bias.get(s, 0.0) for s, v in initial["angles_deg"].items()}
         if k == 0 and (extensions or spec.get("out_of_library")):
             answer["effect"] = _effect(without, truth_params, initial, table)
+        track_time, track = _track(table, truth_params, contact_offset_s=contact_offset_s, bias=bias, rng=track_rng)
         out.append(TrialData(f"drop{k + 1:02d}", seen, time, grf, measured, angle_time_s=ANGLE_TIME_S,
-                             sample_interval_s=1.0 / PLATE_RATE_HZ))
+                             sample_interval_s=1.0 / PLATE_RATE_HZ, angle_track_time_s=track_time,
+                             angle_track_deg=track))
         flight.append(rng.normal(0.0, answer["noise_n"], 240))      # 0.2 s of unloaded plate before contact
     return Case(spec["name"], model, out, answer, np.concatenate(flight))

@@ -54,9 +54,9 @@ def code_fingerprint() -> str:
 
 
 def _spec(name: str) -> dict:
-    from benchmarks.diagnosis.suite import all_cases
+    from benchmarks.diagnosis.suite import every_case
 
-    cases = all_cases()
+    cases = every_case()
     if name not in cases:
         raise SystemExit(f"benchmarks/diagnosis/suite.yaml: case {name!r}: expected one of the suite's case names")
     return cases[name]

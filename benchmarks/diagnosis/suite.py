@@ -9,6 +9,8 @@ first ``oracle_nulls`` calibration nulls (one job per null and extension: the or
 distribution).
 
 Names: ``<range>-<kind>-...`` (dev-sweep-viscera-z3-r1, fin-null-r07, dev-gnull-r01, cal-null-r12, cal-gnull-r03): none collides with a subject's name.
+A subset with ``landing: forefoot`` makes every case of it land forefoot first (cases.py) and names
+it ``<range>-ff-<kind>-...`` (dev-ff-null-r01), so its records never mix with the heel-first ones.
 """
 from __future__ import annotations
 
@@ -71,15 +73,19 @@ def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -
     suite = suite or load()
     prefix, start = PREFIX[which], int(suite["ranges"][which]["seeds_from"])
     q = subset_of(suite, subset)
+    landing = q.get("landing", "heel")
+    if landing != "heel":
+        prefix = f"{prefix}-ff"
     if which == "calibration":
         n = max(q["calibration_nulls"], q["oracle_nulls"])
         out = [{"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + k, "kind": "null", "nuisance": True,
                 "range": which, "oracle_null": k < q["oracle_nulls"]} for k in range(n)]
         # generator-made nulls calibrate too: the thresholds must hold on recordings that went through
         # files and the workflow's adapters, not only on the model's own output
-        return out + [{"name": f"{prefix}-gnull-r{k + 1:02d}", "seed": start + BLOCK["generator_null"] + k,
-                       "kind": "generator_null", "range": which, "oracle_null": False}
-                      for k in range(q["calibration_generator_nulls"])]
+        out += [{"name": f"{prefix}-gnull-r{k + 1:02d}", "seed": start + BLOCK["generator_null"] + k,
+                 "kind": "generator_null", "range": which, "oracle_null": False}
+                for k in range(q["calibration_generator_nulls"])]
+        return _landing(out, landing)
     out = _sweep(suite, q["extensions"], q["seeds_per_size"], prefix, start)
     for k, pair in enumerate(suite["pairs"][: q["pairs"]]):
         out.append({"name": f"{prefix}-pair-r{k + 1:02d}", "seed": start + BLOCK["pair"] + k, "kind": "pair",
@@ -96,13 +102,34 @@ def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -
                     "kind": "generator_null"})
     for spec in out:
         spec["range"] = which
-    return out
+    return _landing(out, landing)
+
+
+def _landing(specs: list, landing: str) -> list:
+    """The specs with their landing (cases.py ``landing``; heel-first specs keep their old form)."""
+    if landing == "heel":
+        return specs
+    if any(spec["kind"] == "generator_null" for spec in specs):
+        raise SystemExit("benchmarks/diagnosis/suite.yaml: a forefoot subset cannot have generator-made nulls "
+                         "(pipeline.synthetic makes heel-first landings only)")
+    return [{**spec, "landing": landing} for spec in specs]
 
 
 def all_cases(*, subset: str | None = None, ranges=("calibration", "development", "final")) -> dict:
     """name -> spec over ``ranges``."""
     suite = load()
     return {c["name"]: c for which in ranges for c in cases(which, subset=subset, suite=suite)}
+
+
+def every_case() -> dict:
+    """name -> spec of every case any run can have: the full suite's and those of the subsets with
+    a landing of their own (their names are their own, suite.yaml ``landing``)."""
+    suite = load()
+    out = all_cases()
+    for name, subset in suite["subsets"].items():
+        if subset.get("landing", "heel") != "heel":
+            out.update(all_cases(subset=name))
+    return out
 
 
 def oracle_extensions(specs) -> list:
