@@ -91,13 +91,16 @@ truth:
   components:
     ankle_torque: {type: torque_generator, joint: ankle, stiffness_n_m_per_deg: 70.0,
       damping_n_m_s_per_deg: 0.5, initial_torque_n_m: 260.3, reference_angle_deg: null,
-      onset_s: 0.0, activation_ramp_s: 0.0, activation_at_touchdown: 1.0}
+      onset_s: 0.0, activation_ramp_s: 0.0, activation_at_touchdown: 1.0, reflex_gain_n_m_s_per_rad: 0.0,
+      reflex_delay_s: 0.03}
     knee_torque: {type: torque_generator, joint: knee, stiffness_n_m_per_deg: 10.0,
       damping_n_m_s_per_deg: 0.35, initial_torque_n_m: 0.0, reference_angle_deg: null,
-      onset_s: 0.0, activation_ramp_s: 0.0, activation_at_touchdown: 1.0}
+      onset_s: 0.0, activation_ramp_s: 0.0, activation_at_touchdown: 1.0, reflex_gain_n_m_s_per_rad: 0.0,
+      reflex_delay_s: 0.03}
     hip_torque: {type: torque_generator, joint: hip, stiffness_n_m_per_deg: 15.0,
       damping_n_m_s_per_deg: 0.3, initial_torque_n_m: 0.0, reference_angle_deg: null,
-      onset_s: 0.0, activation_ramp_s: 0.0, activation_at_touchdown: 1.0}
+      onset_s: 0.0, activation_ramp_s: 0.0, activation_at_touchdown: 1.0, reflex_gain_n_m_s_per_rad: 0.0,
+      reflex_delay_s: 0.03}
     shank_coupling:
       type: soft_tissue_coupling
       body: shank_soft
