@@ -147,8 +147,13 @@ def main(argv=None) -> int:
     parser.add_argument("folders", nargs="+", metavar="folder",
                         help="the workflow's out folder(s) (reads cases/cal-null-*/ and cal-gnull-*/method.json)")
     parser.add_argument("--write", action="store_true", help=f"write {HOME.relative_to(ROOT)}")
+    parser.add_argument("--landing", choices=("heel", "forefoot"), default="heel",
+                        help="heel: the cal-null-*/cal-gnull-* records, written at the top of the file; forefoot: "
+                             "the cal-ff-null-* records (suite.yaml subset forefoot_calibration), written under "
+                             "landings.forefoot, the rest of the file kept")
     args = parser.parse_args(argv)
-    records = [json.loads(p.read_text()) for folder in args.folders for pattern in ("cal-null-*", "cal-gnull-*")
+    patterns = ("cal-null-*", "cal-gnull-*") if args.landing == "heel" else ("cal-ff-null-*",)
+    records = [json.loads(p.read_text()) for folder in args.folders for pattern in patterns
                for p in sorted((Path(folder) / "cases").glob(f"{pattern}/method.json"))]
     if not records:
         raise SystemExit(f"{', '.join(args.folders)}: no cases/cal-null-*/method.json (run python -m "
@@ -157,6 +162,15 @@ def main(argv=None) -> int:
     if len(set(names)) < len(names):
         raise SystemExit(f"{', '.join(args.folders)}: a calibration null is in more than one folder")
     result = calibrate(records)
+    if args.landing != "heel":
+        # the forefoot nulls are model-made only (pipeline.synthetic lands heel first): one kind
+        result["provenance"]["suite"] = ("benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (model-made "
+                                         "null subjects landing forefoot first, cases.py; no generator-made ones)")
+        result["provenance"]["regenerate"] = (
+            "python -m benchmarks.diagnosis --subset forefoot_calibration --recalibrate --ranges development "
+            "--out DIR && python -m benchmarks.diagnosis.calibrate DIR --landing forefoot --write")
+        document = yaml.safe_load(HOME.read_text())
+        result = {**document, "landings": {**(document.get("landings") or {}), args.landing: result}}
     text = ("# Diagnosis thresholds, derived from simulation (never tuned to the scored cases):\n"
             "# written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, \"Thresholds\".\n"
             + yaml.safe_dump(result, sort_keys=False))

@@ -154,6 +154,18 @@ subsets:
     oracle_nulls: 4
     out_of_library: []
     pairs: 0
+  forefoot_calibration:         # the forefoot calibration nulls alone (calibrate.py --landing forefoot): 59,
+    # the 95 % order statistic exactly 5 % as for the heel-first ones; model-made only
+    landing: forefoot
+    extensions: {}
+    seeds_per_size: 1
+    model_nulls: 0
+    generator_nulls: 0
+    calibration_nulls: 59
+    calibration_generator_nulls: 0
+    oracle_nulls: 4
+    out_of_library: []
+    pairs: 0
   calibration:                  # the calibration nulls alone, for python -m benchmarks.diagnosis --subset calibration
     extensions: {}              # --recalibrate (then python -m benchmarks.diagnosis.calibrate DIR --write)
     seeds_per_size: 1

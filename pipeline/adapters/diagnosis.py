@@ -25,11 +25,25 @@ HEADER = "# The base refitted over the diagnosis span (docs/diagnosis.md); layou
 
 
 def thresholds(path) -> dict:
-    """The calibrated thresholds (pipeline/diagnosis/calibration.yaml: values and provenance)."""
+    """The calibrated thresholds (pipeline/diagnosis/calibration.yaml: values and provenance): those
+    of heel-first landings at the top, and ``landings`` -> {landing: the same keys} for landings
+    calibrated on nulls of their own (forefoot)."""
     document = files.read_yaml(path)
+    out = _threshold_values(document, path, where="")
+    sections = document.get("landings") or {}
+    if not isinstance(sections, dict):
+        raise InputError(path, "landings", "a mapping landing -> thresholds", type(sections).__name__)
+    if sections:
+        out["landings"] = {str(name): _threshold_values(section, path, where=f"landings.{name}.")
+                           for name, section in sections.items()}
+    return out
+
+
+def _threshold_values(document, path, *, where: str) -> dict:
     for key in ("reduction_threshold", "structure_threshold_percent"):
         if not isinstance(document, dict) or not isinstance(document.get(key), (int, float)):
-            raise InputError(path, key, "a number (python -m benchmarks.diagnosis.calibrate writes it)", "missing")
+            raise InputError(path, where + key, "a number (python -m benchmarks.diagnosis.calibrate writes it)",
+                             "missing")
     out = {"reduction_threshold": float(document["reduction_threshold"]),
            "structure_threshold_percent": float(document["structure_threshold_percent"])}
     if isinstance(document.get("reduction_thresholds"), dict):

@@ -38,7 +38,8 @@ from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import LOG, Objective, time_shift_parameters
-from pipeline.fit.staged import StagedOptions, coupling_parameters, shift_only, torque_parameters, track_fields
+from pipeline.fit.staged import (StagedOptions, coupling_parameters, heel_first, shift_only, torque_parameters,
+                                 track_fields)
 from pipeline.fit.uncertainty import bootstrap
 
 # Refits: the three best-scoring extensions (docs/diagnosis.md: on the calibration suite the true
@@ -175,6 +176,7 @@ def rank(context: Context) -> dict:
     out = {"noise": noise, "locations": locations, "ranked": ranked, "span_s": c.objective.end_s,
            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out],
            "base_at_bounds": base_at_bounds(c.free, c.base_fit.values), "channels": channels(c.objective),
+           "landing": "heel" if all(heel_first(t) for t in c.fit_trials) else "forefoot",
            "generic": generic_gain(sets["fit"], sets["held_out"]) if sets["held_out"] else None}
     if not c.held_out:
         # one landing: the base has no held-out summary (None, so nothing can read in-sample numbers as
@@ -297,6 +299,7 @@ def pair_slot(context: Context, ranking: dict, singles: list, /, *, thresholds: 
     trial is held out, as the singles are."""
     if not ranking["held_out"]:
         return {"slot": "pair", "skipped": NO_HELD_OUT}
+    thresholds = None if thresholds is None else landing_thresholds(thresholds, ranking.get("landing"))
     done = [s for s in singles if "skipped" not in s]
     if thresholds is not None and any(explains(s, ranking, thresholds) for s in done):
         return {"slot": "pair", "skipped": "not needed: a single extension explains the residual"}
@@ -357,8 +360,17 @@ def _metrics(record: dict) -> dict:
             "peak_grf_error_percent": record["peak_percent"]}
 
 
+def landing_thresholds(thresholds: dict, landing: str | None) -> dict:
+    """The thresholds for a landing: its own section (calibrated on nulls that land that way) when the
+    calibration has one, else the heel-first ones (top level), with ``calibrated_on`` saying which."""
+    own = (thresholds.get("landings") or {}).get(landing or "heel")
+    chosen = own if own is not None else {k: v for k, v in thresholds.items() if k != "landings"}
+    return {**chosen, "calibrated_on": f"{landing} landings" if own is not None else "heel-first landings"}
+
+
 def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: dict) -> dict:
     """diagnosis.json's content (docs/data.md): the stable core and the details."""
+    thresholds = landing_thresholds(thresholds, ranking.get("landing"))
     if not ranking["held_out"]:
         return _insufficient(ranking, singles, pair, thresholds=thresholds)
     singles = [_with_ic(s, ranking["base"]) for s in singles]
