@@ -154,3 +154,27 @@ def test_widened_ranges():
     assert (pad.lower, pad.upper) == pytest.approx((1e9 / 9, 9e9))
     torque = stage.widened(FreeParameter("ankle_torque.initial_torque_n_m", -600.0, 600.0, scale=LINEAR))
     assert (torque.lower, torque.upper) == pytest.approx((-1500.0, 1500.0))
+
+
+def test_a_landing_takes_the_thresholds_calibrated_on_its_own_nulls(tmp_path):
+    import yaml
+
+    from pipeline.errors import InputError
+
+    document = yaml.safe_load((REPO / "pipeline" / "diagnosis" / "calibration.yaml").read_text())
+    own = {"reduction_threshold": 0.5, "reduction_thresholds": {"viscera": 0.3}, "structure_threshold_percent": 2.5}
+    path = tmp_path / "calibration.yaml"
+    path.write_text(yaml.safe_dump({**document, "landings": {"forefoot": own}}))
+    limits = thresholds(path)
+    forefoot = stage.landing_thresholds(limits, "forefoot")
+    assert forefoot["structure_threshold_percent"] == 2.5 and forefoot["reduction_thresholds"] == {"viscera": 0.3}
+    assert forefoot["calibrated_on"] == "forefoot landings"
+    heel = stage.landing_thresholds(limits, "heel")
+    assert heel["structure_threshold_percent"] == document["structure_threshold_percent"]
+    assert heel["calibrated_on"] == "heel-first landings" and "landings" not in heel
+    # a landing without a section of its own falls back to the heel-first thresholds, and says so
+    assert stage.landing_thresholds(thresholds(REPO / "pipeline" / "diagnosis" / "calibration.yaml"),
+                                    "forefoot")["calibrated_on"] == "heel-first landings"
+    path.write_text(yaml.safe_dump({**document, "landings": {"forefoot": {"reduction_threshold": 0.5}}}))
+    with pytest.raises(InputError, match=r"landings\.forefoot\.structure_threshold_percent: expected a number"):
+        thresholds(path)

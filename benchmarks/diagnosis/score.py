@@ -93,6 +93,15 @@ def oracle_thresholds(records: dict) -> dict:
     return {e: {**stats.detection_threshold(gains[e]), "null_gains": sorted(gains[e])} for e in EXTENSIONS}
 
 
+def pooled_only(thresholds: dict) -> dict:
+    """The thresholds with the per-extension ones removed, every landing's section too (the pooled
+    threshold's comparison)."""
+    out = {k: v for k, v in thresholds.items() if k not in ("reduction_thresholds", "landings")}
+    if thresholds.get("landings"):
+        out["landings"] = {name: pooled_only(section) for name, section in thresholds["landings"].items()}
+    return out
+
+
 def case_rows(records: dict, *, thresholds: dict, detect: dict) -> list:
     from pipeline.diagnosis.stage import conclude
 
@@ -103,8 +112,7 @@ def case_rows(records: dict, *, thresholds: dict, detect: dict) -> list:
         record = arms["method"]
         spec, answer = record["spec"], record["answer"]
         diagnosis = conclude(record["ranking"], record["singles"], record["pair"], thresholds=thresholds)
-        pooled = conclude(record["ranking"], record["singles"], record["pair"],
-                          thresholds={k: v for k, v in thresholds.items() if k != "reduction_thresholds"})
+        pooled = conclude(record["ranking"], record["singles"], record["pair"], thresholds=pooled_only(thresholds))
         truth, predicted = truth_label(answer), predicted_label(diagnosis)
         ranked = [r["name"] for r in record["ranking"]["ranked"] if r["score"] > 0]
         names = list(answer.get("extension") or {})
@@ -292,8 +300,12 @@ def score(folder) -> dict:
     suite = load()
     thresholds = read_thresholds(HOME)
     from pipeline.adapters import files
-    threshold_seeds = files.read_yaml(HOME)["provenance"]["seeds"]
-    check_calibration_seeds(threshold_seeds, suite["ranges"], where=f"{HOME.relative_to(ROOT)}: provenance")
+    document = files.read_yaml(HOME)
+    check_calibration_seeds(document["provenance"]["seeds"], suite["ranges"],
+                            where=f"{HOME.relative_to(ROOT)}: provenance")
+    for name, section in (document.get("landings") or {}).items():
+        check_calibration_seeds(section["provenance"]["seeds"], suite["ranges"],
+                                where=f"{HOME.relative_to(ROOT)}: landings.{name}.provenance")
     records = load_records(folder)
     detect = oracle_thresholds(records)
     rows = case_rows(records, thresholds=thresholds, detect=detect)
@@ -311,7 +323,7 @@ def score(folder) -> dict:
     out["oracle_null_thresholds"] = detect
     out["oracle_null_seeds"] = [cal[0], cal[-1]] if cal else None
     out["thresholds"] = thresholds
-    out["threshold_seeds"] = threshold_seeds
+    out["threshold_seeds"] = document["provenance"]["seeds"]
     jobs = [a["seconds"] for arms in records.values() for a in arms.values()]
     out["seconds_per_job"] = {"mean": float(np.mean(jobs)), "max": float(np.max(jobs)), "jobs": len(jobs)} if jobs else {}
     out["machine"] = f"{platform.machine()}, {platform.python_version()}"
@@ -477,10 +489,13 @@ def markdown(result: dict, *, preamble: str = "") -> str:
         gains = ", ".join(f"{g:.3f}" for g in d["null_gains"])
         lines.append(f"| {name} | {d['n']} | {'-' if d['threshold'] is None else format(d['threshold'], '.3f')} | "
                      f"{'-' if d['exceedance'] is None else format(d['exceedance'], '.3f')} | {gains or '-'} |")
-    lines += ["", "Method thresholds (calibration.yaml): held-out reduction > "
-              + ", ".join(f"{k} {v:.3f}" for k, v in (t.get("reduction_thresholds") or {}).items())
-              + f"; pooled {t['reduction_threshold']:.3f} (comparison); structure <= "
-              f"{t['structure_threshold_percent']:.2f} % of peak.", ""]
+    lines += [""]
+    for where, section in [("heel-first landings", t)] + [(f"{name} landings", sec)
+                                                            for name, sec in (t.get("landings") or {}).items()]:
+        lines += [f"Method thresholds (calibration.yaml, {where}): held-out reduction > "
+                  + ", ".join(f"{k} {v:.3f}" for k, v in (section.get("reduction_thresholds") or {}).items())
+                  + f"; pooled {section['reduction_threshold']:.3f} (comparison); structure <= "
+                  f"{section['structure_threshold_percent']:.2f} % of peak.", ""]
     s = r.get("seconds_per_job") or {}
     if s:
         lines += [f"Time per job (one process, nice 10, on the shared 2-core machine): mean {s['mean']:.0f} s, max "

@@ -652,3 +652,486 @@ provenance:
     pair_excess: 0.07066492391058543
     structure: 1.0803811768507257
     kind: generator_null
+landings:
+  forefoot:
+    reduction_threshold: 0.4749991302880876
+    reduction_thresholds:
+      viscera: 0.5443971701848108
+      heel_pad_bottoming: 0.34456832493675993
+      heel_pad_hysteresis: 0.34456832493675993
+      torque_onset: 0.34456832493675993
+      arm_mass: 0.34456832493675993
+      cubic_coupling: 0.34456832493675993
+      plate_dynamics: 0.6249917813086195
+      pair: 0.34456832493675993
+    structure_threshold_percent: 1.1832796047272425
+    provenance:
+      suite: 'benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (model-made
+        null subjects landing forefoot first, cases.py; no generator-made ones)'
+      seeds: 1000-1058
+      cases: 59
+      quantile: 0.95
+      why: 'each threshold at the 95 % quantile of its null statistic, the larger
+        of the two kinds'': false-positive rate <= 5 % + 5 % = 10 % (union bound)
+        on each kind of null'
+      statistics: 'reduction: max(best single''s held-out RMS reduction, pair''s reduction
+        minus the best single''s) over every refitted candidate; structure: the base''s
+        held-out RMS error over the span [% of peak]'
+      per_extension_method: "s_X, the extension's own null scale: the 75 % quantile\
+        \ of its null reductions max(D_X, 0) (0\n    where it was not refitted), floored\
+        \ at the median |D| of every null refit (an extension the nulls never move\
+        \ gets the suite's typical spread);\n    c: the distribution-free 95 % order\
+        \ statistic of the studentised maximum max_X D_X / s_X over\n    the nulls,\
+        \ so that the rule with every tau_X keeps a new null below all of them with\n\
+        \    probability >= 95 %."
+      kinds:
+        'null':
+          what: model-made (the model's own output with nuisance, cases.py)
+          cases: 59
+          seeds: 1000-1058
+          order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
+            0.050 (distribution-free), per statistic'
+          reduction_threshold: 0.4749991302880876
+          structure_threshold_percent: 1.1832796047272425
+          reduction_thresholds:
+            viscera: 0.5443971701848108
+            heel_pad_bottoming: 0.34456832493675993
+            heel_pad_hysteresis: 0.34456832493675993
+            torque_onset: 0.34456832493675993
+            arm_mass: 0.34456832493675993
+            cubic_coupling: 0.34456832493675993
+            plate_dynamics: 0.6249917813086195
+            pair: 0.34456832493675993
+          per_extension:
+            c: 6.228191127800414
+            scale:
+              viscera: 0.08740855234111505
+              heel_pad_bottoming: 0.055323980569371156
+              heel_pad_hysteresis: 0.055323980569371156
+              torque_onset: 0.055323980569371156
+              arm_mass: 0.055323980569371156
+              cubic_coupling: 0.055323980569371156
+              plate_dynamics: 0.10034884422844381
+              pair: 0.055323980569371156
+            floor: 0.055323980569371156
+            order_statistic: 'the 57-th smallest of 59: exceeded by a new null with
+              probability 0.050'
+      decision_uses: reduction_thresholds (per extension; reduction_threshold is the
+        pooled one, kept for comparison), structure_threshold_percent
+      regenerate: python -m benchmarks.diagnosis --subset forefoot_calibration --recalibrate
+        --ranges development --out DIR && python -m benchmarks.diagnosis.calibrate
+        DIR --landing forefoot --write
+      null_values:
+      - name: cal-ff-null-r01
+        seed: 1000
+        d_star: 0.29948876559838955
+        best_single: 0.29948876559838955
+        pair_excess: 0.03209174780415569
+        structure: 0.450864781652647
+        kind: 'null'
+      - name: cal-ff-null-r02
+        seed: 1001
+        d_star: 0.027274640031899278
+        best_single: 0.027274640031899278
+        pair_excess: 0.0015254695161749376
+        structure: 0.3135209204688412
+        kind: 'null'
+      - name: cal-ff-null-r03
+        seed: 1002
+        d_star: 0.1542954254598924
+        best_single: 0.1542954254598924
+        pair_excess: -0.2503823037182823
+        structure: 0.6185840818603869
+        kind: 'null'
+      - name: cal-ff-null-r04
+        seed: 1003
+        d_star: 0.10633327558966599
+        best_single: 0.10633327558966599
+        pair_excess: -0.010235067244213636
+        structure: 0.7326166739056068
+        kind: 'null'
+      - name: cal-ff-null-r05
+        seed: 1004
+        d_star: 0.055323980569371156
+        best_single: 0.055323980569371156
+        pair_excess: 0.0
+        structure: 0.6921535308481218
+        kind: 'null'
+      - name: cal-ff-null-r06
+        seed: 1005
+        d_star: 0.08322685967953258
+        best_single: 0.08322685967953258
+        pair_excess: 0.07975084032637958
+        structure: 0.5682037288618917
+        kind: 'null'
+      - name: cal-ff-null-r07
+        seed: 1006
+        d_star: 0.05729175283402621
+        best_single: 0.0031111976835120903
+        pair_excess: 0.05729175283402621
+        structure: 0.6119409940165812
+        kind: 'null'
+      - name: cal-ff-null-r08
+        seed: 1007
+        d_star: 0.0672708413991896
+        best_single: 0.0672708413991896
+        pair_excess: 0.04042898549487073
+        structure: 0.6475754613482937
+        kind: 'null'
+      - name: cal-ff-null-r09
+        seed: 1008
+        d_star: 0.4994754020964032
+        best_single: 0.4994754020964032
+        pair_excess: 0.031001735257551122
+        structure: 1.541050779768137
+        kind: 'null'
+      - name: cal-ff-null-r10
+        seed: 1009
+        d_star: 0.07135983281608116
+        best_single: 0.07135983281608116
+        pair_excess: 0.029645270750374264
+        structure: 0.5001760068947676
+        kind: 'null'
+      - name: cal-ff-null-r11
+        seed: 1010
+        d_star: 0.045824592779395656
+        best_single: 0.045824592779395656
+        pair_excess: 0.014852058729069362
+        structure: 0.42357654601275807
+        kind: 'null'
+      - name: cal-ff-null-r12
+        seed: 1011
+        d_star: 0.05407681137793097
+        best_single: 0.05407681137793097
+        pair_excess: -0.06873354445530067
+        structure: 0.792970434835758
+        kind: 'null'
+      - name: cal-ff-null-r13
+        seed: 1012
+        d_star: 0.048138037884540075
+        best_single: 0.048138037884540075
+        pair_excess: 0.0002414784022830574
+        structure: 0.5250379584711422
+        kind: 'null'
+      - name: cal-ff-null-r14
+        seed: 1013
+        d_star: 0.021065848393347353
+        best_single: 0.01926210492305247
+        pair_excess: 0.021065848393347353
+        structure: 0.5293580064099357
+        kind: 'null'
+      - name: cal-ff-null-r15
+        seed: 1014
+        d_star: 0.41675494140347924
+        best_single: 0.41675494140347924
+        pair_excess: 0.019805676610583633
+        structure: 1.0590213278331801
+        kind: 'null'
+      - name: cal-ff-null-r16
+        seed: 1015
+        d_star: 0.28393568714725803
+        best_single: 0.28393568714725803
+        pair_excess: 0.13284250196986913
+        structure: 0.7041074419108071
+        kind: 'null'
+      - name: cal-ff-null-r17
+        seed: 1016
+        d_star: 0.01926242791849253
+        best_single: 0.01926242791849253
+        pair_excess: 0.0
+        structure: 0.5723835383356851
+        kind: 'null'
+      - name: cal-ff-null-r18
+        seed: 1017
+        d_star: 0.02319766126987355
+        best_single: 0.02319766126987355
+        pair_excess: -0.025932930771966567
+        structure: 0.6032809319713943
+        kind: 'null'
+      - name: cal-ff-null-r19
+        seed: 1018
+        d_star: 0.19372894684160968
+        best_single: 0.19372894684160968
+        pair_excess: 0.09498895979794553
+        structure: 0.3799741251308761
+        kind: 'null'
+      - name: cal-ff-null-r20
+        seed: 1019
+        d_star: 0.10185952923402475
+        best_single: 0.10185952923402475
+        pair_excess: 0.013476123661123385
+        structure: 0.7453126924818899
+        kind: 'null'
+      - name: cal-ff-null-r21
+        seed: 1020
+        d_star: 0.00506998602198705
+        best_single: 0.00506998602198705
+        pair_excess: -0.009490339842327722
+        structure: 0.9144954957060493
+        kind: 'null'
+      - name: cal-ff-null-r22
+        seed: 1021
+        d_star: 0.4749991302880876
+        best_single: 0.4749991302880876
+        pair_excess: 0.059711040626258205
+        structure: 0.9544937744382942
+        kind: 'null'
+      - name: cal-ff-null-r23
+        seed: 1022
+        d_star: 0.046582275645763005
+        best_single: 0.046582275645763005
+        pair_excess: -0.009566193469088047
+        structure: 0.8624786701852654
+        kind: 'null'
+      - name: cal-ff-null-r24
+        seed: 1023
+        d_star: 0.1547870359250263
+        best_single: 0.1547870359250263
+        pair_excess: 0.04128425099993871
+        structure: 0.4532849273440888
+        kind: 'null'
+      - name: cal-ff-null-r25
+        seed: 1024
+        d_star: 0.05634882344500736
+        best_single: 0.05634882344500736
+        pair_excess: -0.04619705916803596
+        structure: 0.164169841774743
+        kind: 'null'
+      - name: cal-ff-null-r26
+        seed: 1025
+        d_star: 0.19591483130376075
+        best_single: 0.19591483130376075
+        pair_excess: 0.0
+        structure: 0.44351729974539283
+        kind: 'null'
+      - name: cal-ff-null-r27
+        seed: 1026
+        d_star: 0.14566094739758995
+        best_single: 0.14566094739758995
+        pair_excess: -0.030417670508120165
+        structure: 0.3030134021389507
+        kind: 'null'
+      - name: cal-ff-null-r28
+        seed: 1027
+        d_star: 0.34456832493675993
+        best_single: 0.34456832493675993
+        pair_excess: 0.030741488370602088
+        structure: 0.7795165849479189
+        kind: 'null'
+      - name: cal-ff-null-r29
+        seed: 1028
+        d_star: 0.07711375939268461
+        best_single: 0.07711375939268461
+        pair_excess: -0.32071425082227545
+        structure: 0.3158500100506881
+        kind: 'null'
+      - name: cal-ff-null-r30
+        seed: 1029
+        d_star: 0.41986526293840387
+        best_single: 0.41986526293840387
+        pair_excess: -0.02462535671061883
+        structure: 1.4088049819209778
+        kind: 'null'
+      - name: cal-ff-null-r31
+        seed: 1030
+        d_star: 0.023904134977990155
+        best_single: 0.023904134977990155
+        pair_excess: -0.00417578124920337
+        structure: 0.39032922132803416
+        kind: 'null'
+      - name: cal-ff-null-r32
+        seed: 1031
+        d_star: 0.26438175623750104
+        best_single: 0.26438175623750104
+        pair_excess: 0.14271925575714062
+        structure: 0.7378644847101384
+        kind: 'null'
+      - name: cal-ff-null-r33
+        seed: 1032
+        d_star: 0.091291614176358
+        best_single: 0.091291614176358
+        pair_excess: -0.011137977764717921
+        structure: 0.8539882151953606
+        kind: 'null'
+      - name: cal-ff-null-r34
+        seed: 1033
+        d_star: 0.1357997162096939
+        best_single: 0.1357997162096939
+        pair_excess: -0.06243031255383025
+        structure: 0.933135064004702
+        kind: 'null'
+      - name: cal-ff-null-r35
+        seed: 1034
+        d_star: 0.06507828245749725
+        best_single: 0.03614791964661035
+        pair_excess: 0.06507828245749725
+        structure: 0.7464936752377371
+        kind: 'null'
+      - name: cal-ff-null-r36
+        seed: 1035
+        d_star: 0.03973697924242314
+        best_single: 0.03973697924242314
+        pair_excess: -0.022109920360498303
+        structure: 0.7551877461573652
+        kind: 'null'
+      - name: cal-ff-null-r37
+        seed: 1036
+        d_star: 0.04671676528795343
+        best_single: 0.014122566926221714
+        pair_excess: 0.04671676528795343
+        structure: 0.8118519728137598
+        kind: 'null'
+      - name: cal-ff-null-r38
+        seed: 1037
+        d_star: 0.030364038772609847
+        best_single: 0.030364038772609847
+        pair_excess: -0.0005140566287873405
+        structure: 0.5032592853361988
+        kind: 'null'
+      - name: cal-ff-null-r39
+        seed: 1038
+        d_star: 0.1597239419724057
+        best_single: 0.1597239419724057
+        pair_excess: 0.08788877643818582
+        structure: 0.46234603654881495
+        kind: 'null'
+      - name: cal-ff-null-r40
+        seed: 1039
+        d_star: 0.1389654976946213
+        best_single: 0.09328961820934145
+        pair_excess: 0.1389654976946213
+        structure: 0.4001856971244231
+        kind: 'null'
+      - name: cal-ff-null-r41
+        seed: 1040
+        d_star: 0.23461908323124447
+        best_single: 0.23461908323124447
+        pair_excess: -0.13106065549490908
+        structure: 0.9165442581819501
+        kind: 'null'
+      - name: cal-ff-null-r42
+        seed: 1041
+        d_star: 0.44601635994092215
+        best_single: 0.44601635994092215
+        pair_excess: 0.09529379157268925
+        structure: 0.6443964112634806
+        kind: 'null'
+      - name: cal-ff-null-r43
+        seed: 1042
+        d_star: 0.1481239298090914
+        best_single: 0.1481239298090914
+        pair_excess: 0.031210468856346485
+        structure: 0.2883192124864154
+        kind: 'null'
+      - name: cal-ff-null-r44
+        seed: 1043
+        d_star: 0.19612167445986473
+        best_single: 0.19612167445986473
+        pair_excess: 0.0005890569028212944
+        structure: 0.7629754925891628
+        kind: 'null'
+      - name: cal-ff-null-r45
+        seed: 1044
+        d_star: 0.541828727015536
+        best_single: 0.541828727015536
+        pair_excess: 0.0
+        structure: 0.9710855609481757
+        kind: 'null'
+      - name: cal-ff-null-r46
+        seed: 1045
+        d_star: 0.0
+        best_single: -0.006618279582961906
+        pair_excess: -0.05338495020669254
+        structure: 0.4898417223450007
+        kind: 'null'
+      - name: cal-ff-null-r47
+        seed: 1046
+        d_star: 0.28076542633806134
+        best_single: 0.28076542633806134
+        pair_excess: -0.15642615314183328
+        structure: 0.5578499903698734
+        kind: 'null'
+      - name: cal-ff-null-r48
+        seed: 1047
+        d_star: 0.0
+        best_single: -0.0071391810648939735
+        pair_excess: 0.0
+        structure: 0.5777666864506044
+        kind: 'null'
+      - name: cal-ff-null-r49
+        seed: 1048
+        d_star: 0.056032614842003614
+        best_single: 0.056032614842003614
+        pair_excess: -0.0031760133583456085
+        structure: 0.6233861328234209
+        kind: 'null'
+      - name: cal-ff-null-r50
+        seed: 1049
+        d_star: 0.0
+        best_single: -0.00754267929273178
+        pair_excess: -0.03498019110402617
+        structure: 0.37604572283665955
+        kind: 'null'
+      - name: cal-ff-null-r51
+        seed: 1050
+        d_star: 0.1658789259142477
+        best_single: 0.1658789259142477
+        pair_excess: 0.16428865106698742
+        structure: 1.1832796047272425
+        kind: 'null'
+      - name: cal-ff-null-r52
+        seed: 1051
+        d_star: 0.18232454000596654
+        best_single: 0.18232454000596654
+        pair_excess: 0.005159569940044628
+        structure: 0.7875042357082749
+        kind: 'null'
+      - name: cal-ff-null-r53
+        seed: 1052
+        d_star: 0.019864144820602725
+        best_single: 0.019864144820602725
+        pair_excess: 0.018034663233194692
+        structure: 0.5895944696317936
+        kind: 'null'
+      - name: cal-ff-null-r54
+        seed: 1053
+        d_star: 0.06226409205794825
+        best_single: 0.06226409205794825
+        pair_excess: 0.028720460829800287
+        structure: 0.6226669658326747
+        kind: 'null'
+      - name: cal-ff-null-r55
+        seed: 1054
+        d_star: 0.09436441286722164
+        best_single: 0.09436441286722164
+        pair_excess: 0.0
+        structure: 0.4500337019353182
+        kind: 'null'
+      - name: cal-ff-null-r56
+        seed: 1055
+        d_star: 0.11193429885866546
+        best_single: 0.11193429885866546
+        pair_excess: -0.07824147303501394
+        structure: 0.40481160939253236
+        kind: 'null'
+      - name: cal-ff-null-r57
+        seed: 1056
+        d_star: 0.052079403573915495
+        best_single: 0.052079403573915495
+        pair_excess: -0.01965568282096186
+        structure: 0.4297942419213703
+        kind: 'null'
+      - name: cal-ff-null-r58
+        seed: 1057
+        d_star: 0.23425023300345738
+        best_single: 0.23425023300345738
+        pair_excess: -0.0757875521269723
+        structure: 0.47945016238260113
+        kind: 'null'
+      - name: cal-ff-null-r59
+        seed: 1058
+        d_star: 0.32220796916292693
+        best_single: 0.32220796916292693
+        pair_excess: 0.02728253893311483
+        structure: 0.7634938472626249
+        kind: 'null'
