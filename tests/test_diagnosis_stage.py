@@ -162,6 +162,7 @@ def test_a_landing_takes_the_thresholds_calibrated_on_its_own_nulls(tmp_path):
     from pipeline.errors import InputError
 
     document = yaml.safe_load((REPO / "pipeline" / "diagnosis" / "calibration.yaml").read_text())
+    document.pop("landings", None)          # the heel-first thresholds alone
     own = {"reduction_threshold": 0.5, "reduction_thresholds": {"viscera": 0.3}, "structure_threshold_percent": 2.5}
     path = tmp_path / "calibration.yaml"
     path.write_text(yaml.safe_dump({**document, "landings": {"forefoot": own}}))
@@ -173,8 +174,11 @@ def test_a_landing_takes_the_thresholds_calibrated_on_its_own_nulls(tmp_path):
     assert heel["structure_threshold_percent"] == document["structure_threshold_percent"]
     assert heel["calibrated_on"] == "heel-first landings" and "landings" not in heel
     # a landing without a section of its own falls back to the heel-first thresholds, and says so
-    assert stage.landing_thresholds(thresholds(REPO / "pipeline" / "diagnosis" / "calibration.yaml"),
-                                    "forefoot")["calibrated_on"] == "heel-first landings"
+    path.write_text(yaml.safe_dump(document))
+    assert stage.landing_thresholds(thresholds(path), "forefoot")["calibrated_on"] == "heel-first landings"
+    # the committed file has the forefoot section, from forefoot calibration seeds
+    committed = thresholds(REPO / "pipeline" / "diagnosis" / "calibration.yaml")
+    assert stage.landing_thresholds(committed, "forefoot")["calibrated_on"] == "forefoot landings"
     path.write_text(yaml.safe_dump({**document, "landings": {"forefoot": {"reduction_threshold": 0.5}}}))
     with pytest.raises(InputError, match=r"landings\.forefoot\.structure_threshold_percent: expected a number"):
         thresholds(path)
