@@ -149,10 +149,10 @@ def main(argv=None) -> int:
     parser.add_argument("--write", action="store_true", help=f"write {HOME.relative_to(ROOT)}")
     parser.add_argument("--landing", choices=("heel", "forefoot"), default="heel",
                         help="heel: the cal-null-*/cal-gnull-* records, written at the top of the file; forefoot: "
-                             "the cal-ff-null-* records (suite.yaml subset forefoot_calibration), written under "
+                             "the cal-ff-null-*/cal-ff-gnull-* records (suite.yaml subset forefoot_calibration), written under "
                              "landings.forefoot, the rest of the file kept")
     args = parser.parse_args(argv)
-    patterns = ("cal-null-*", "cal-gnull-*") if args.landing == "heel" else ("cal-ff-null-*",)
+    patterns = ("cal-null-*", "cal-gnull-*") if args.landing == "heel" else ("cal-ff-null-*", "cal-ff-gnull-*")
     records = [json.loads(p.read_text()) for folder in args.folders for pattern in patterns
                for p in sorted((Path(folder) / "cases").glob(f"{pattern}/method.json"))]
     if not records:
@@ -163,9 +163,9 @@ def main(argv=None) -> int:
         raise SystemExit(f"{', '.join(args.folders)}: a calibration null is in more than one folder")
     result = calibrate(records)
     if args.landing != "heel":
-        # the forefoot nulls are model-made only (pipeline.synthetic lands heel first): one kind
-        result["provenance"]["suite"] = ("benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (model-made "
-                                         "null subjects landing forefoot first, cases.py; no generator-made ones)")
+        result["provenance"]["suite"] = ("benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (null "
+                                         "subjects landing forefoot first: model-made with nuisance, cases.py; "
+                                         "generator-made, generated.py)")
         result["provenance"]["regenerate"] = (
             "python -m benchmarks.diagnosis --subset forefoot_calibration --recalibrate --ranges development "
             "--out DIR && python -m benchmarks.diagnosis.calibrate DIR --landing forefoot --write")

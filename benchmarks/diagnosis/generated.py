@@ -4,7 +4,9 @@ impact tests), its anthropometry, drop height and touchdown varied from the case
 with the generator's lab realism (plate hardware and noise, markers with noise and gaps, C3D and QTM
 files), written to a temporary folder and read back by the workflow's own adapters in the workflow's
 order (ingest, forces, markers, body mass, kinematics, landing summary, inertia, subject model,
-touchdown states). What comes out is a cases.Case like a model-level null's: the a-priori model the
+touchdown states). A spec with ``landing: forefoot`` lands on the metatarsal heads as cases.py's
+forefoot landings do (the foot at -70 deg +-2, turning onto the heel at 300 deg/s), the kinematics
+stage then finding the first contact and the angles' trajectories itself. What comes out is a cases.Case like a model-level null's: the a-priori model the
 subject-model stage builds, the landings as the fit and diagnosis adapters read them
 (pipeline.adapters.fit._read_trial), and the unloaded plate before touchdown (the quiet window of
 pipeline.adapters.diagnosis). Nothing is written under the repository; no network.
@@ -27,7 +29,7 @@ from pathlib import Path
 
 import numpy as np
 
-from benchmarks.diagnosis.cases import Case
+from benchmarks.diagnosis.cases import FOREFOOT_ANGLE_DEG, SPIN_DEG_PER_S, Case
 
 ROOT = Path(__file__).resolve().parents[2]
 TEMPLATE = ROOT / "pipeline" / "synthetic" / "specs" / "S01.yaml"
@@ -71,7 +73,17 @@ def subject_spec(spec: dict, template: dict) -> tuple[dict, dict]:
     out["anthropometry"] = {**out["anthropometry"], "body_mass_kg": round(mass, 1)}   # the lab's scale
     out["drop_height_m"] = round(float(rng.uniform(*DROP_HEIGHT_M)), 3)
     touchdown = out["landings"]["touchdown"]
-    touchdown["angles_deg"] = {k: float(v) + float(rng.uniform(*(FOOT_SHIFT_DEG if k == "foot" else
+    landing = spec.get("landing", "heel")
+    if landing == "forefoot":       # as cases.py's forefoot landings: the same foot angle and spin
+        touchdown["angles_deg"] = {**touchdown["angles_deg"], "foot": FOREFOOT_ANGLE_DEG}
+        touchdown["angular_velocities_deg_per_s"] = dict(SPIN_DEG_PER_S["forefoot"])
+        touchdown["first_contact"] = "metatarsal_heads"
+        out["description"] += " Forefoot first."
+    elif landing != "heel":
+        raise ValueError(f"landing: expected heel or forefoot, got {landing!r}")
+    # the same draws for either landing, so a heel-first subject is what it was before forefoot ones
+    foot_shift = FOOT_SHIFT_DEG if landing == "heel" else (-ANGLE_SHIFT_DEG, ANGLE_SHIFT_DEG)
+    touchdown["angles_deg"] = {k: float(v) + float(rng.uniform(*(foot_shift if k == "foot" else
                                                                  (-ANGLE_SHIFT_DEG, ANGLE_SHIFT_DEG))))
                                for k, v in touchdown["angles_deg"].items()}
     touchdown["forward_m_per_s"] = float(rng.uniform(*FORWARD_M_PER_S))
@@ -79,7 +91,7 @@ def subject_spec(spec: dict, template: dict) -> tuple[dict, dict]:
     plate = PLATES[int(rng.integers(len(PLATES)))]
     out["lab"] = {**out["lab"], "plate": {**out["lab"]["plate"], "kind": plate}}
     out["landings"]["plate_type"] = 4 if plate == "bridge" else 2
-    varied = {"body_mass_kg": mass, "drop_height_m": out["drop_height_m"], "plate": plate,
+    varied = {"landing": landing, "body_mass_kg": mass, "drop_height_m": out["drop_height_m"], "plate": plate,
               "heel_pad_a": values["heel.normal.a"], "touchdown_angles_deg": touchdown["angles_deg"],
               "forward_m_per_s": touchdown["forward_m_per_s"]}
     return out, varied
@@ -182,7 +194,7 @@ def build_generator_null(spec: dict, /, *, config: dict, keep: Path | None = Non
     flight = np.concatenate([table["vertical_n"].to_numpy()[quiet & (table["trial"].astype(str) == n).to_numpy()]
                              for n in paths["landings"]])
     key = subject.answer_key
-    answer = {"name": spec["name"], "extension": None, "out_of_library": None, "noise_n": PLATE_NOISE_FZ_N,
+    answer = {"name": spec["name"], "landing": varied["landing"], "extension": None, "out_of_library": None, "noise_n": PLATE_NOISE_FZ_N,
               "nuisance": None, "generator": {
                   "subject": subject.name, "varied": varied, "extensions": key["extensions"],
                   "body_mass_kg": key["body_mass_kg"],

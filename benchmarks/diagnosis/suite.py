@@ -109,9 +109,6 @@ def _landing(specs: list, landing: str) -> list:
     """The specs with their landing (cases.py ``landing``; heel-first specs keep their old form)."""
     if landing == "heel":
         return specs
-    if any(spec["kind"] == "generator_null" for spec in specs):
-        raise SystemExit("benchmarks/diagnosis/suite.yaml: a forefoot subset cannot have generator-made nulls "
-                         "(pipeline.synthetic makes heel-first landings only)")
     return [{**spec, "landing": landing} for spec in specs]
 
 

@@ -137,32 +137,33 @@ subsets:
     # order statistic (a new null exceeds it with probability 1/20); what fits in about 2 h on 2 idle
     # cores beside the nulls subset
     oracle_nulls: 19
-  forefoot:                     # forefoot-first landings (cases.py landing: forefoot), development seeds:
-    # whether the heel-first calibration transfers to them (8 nulls: a false-positive rate bounded only
-    # below 31 % at none) and what the method sees of three effects at two sizes; the oracle's null
-    # distribution from 4 forefoot calibration nulls (its largest gain: a coarse 80 % order statistic)
+  forefoot:                     # forefoot-first landings (cases.py and generated.py landing: forefoot):
+    # the false-positive rate against the forefoot thresholds on 20 model-made and 10 generator-made
+    # nulls a range (30 nulls: one-sided 95 % bound 9.5 % at none) and what the method sees of three
+    # effects at two sizes; the oracle's null distribution from 4 forefoot calibration nulls (its
+    # largest gain: a coarse 80 % order statistic)
     landing: forefoot
     extensions:
       viscera: [4.0, 14.0]
       heel_pad_bottoming: [1.0e+9, 1.0e+10]
       torque_onset: [0.02, 0.08]
     seeds_per_size: 1
-    model_nulls: 8
-    generator_nulls: 0
+    model_nulls: 20
+    generator_nulls: 10
     calibration_nulls: 0
     calibration_generator_nulls: 0
     oracle_nulls: 4
     out_of_library: []
     pairs: 0
-  forefoot_calibration:         # the forefoot calibration nulls alone (calibrate.py --landing forefoot): 59,
-    # the 95 % order statistic exactly 5 % as for the heel-first ones; model-made only
+  forefoot_calibration:         # the forefoot calibration nulls alone (calibrate.py --landing forefoot): 59
+    # model-made and 20 generator-made, as for the heel-first ones
     landing: forefoot
     extensions: {}
     seeds_per_size: 1
     model_nulls: 0
     generator_nulls: 0
     calibration_nulls: 59
-    calibration_generator_nulls: 0
+    calibration_generator_nulls: 20
     oracle_nulls: 4
     out_of_library: []
     pairs: 0
