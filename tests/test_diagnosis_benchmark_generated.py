@@ -106,3 +106,39 @@ def test_the_base_job_builds_it_with_the_runs_options(spec, tmp_path, monkeypatc
     seen = {}
     monkeypatch.setattr(generated, "build_generator_null", lambda s, /, *, config: seen.update(config) or "case")
     assert run.build(spec) == "case" and seen["forces"]["contact_threshold_n"] == 35.0
+
+
+def test_a_forefoot_generator_null_lands_forefoot_first_and_the_workflow_measures_it(config):
+    spec = all_cases(subset="forefoot", ranges=("development",))["dev-ff-gnull-r01"]
+    assert spec["landing"] == "forefoot" and spec["kind"] == "generator_null"
+    case = build_generator_null(spec, config=config)
+    assert case.answer["landing"] == "forefoot"
+    drawn = case.answer["generator"]["varied"]["touchdown_angles_deg"]["foot"]
+    assert -72.0 <= drawn <= -68.0                      # -70 deg +-2 (cases.py's forefoot landing)
+    for trial in case.trials:
+        # the kinematics stage finds the first contact from the centre of pressure, not from the spec
+        assert trial.initial["first_contact"] == "metatarsal_heads"
+        # the foot's measured angle: the drawn mean, the trial's 0.2 deg spread (cut at 1.5 SD) and
+        # the low-passed markers' error (well under 1 deg at touchdown)
+        assert trial.initial["angles_deg"]["foot"] == pytest.approx(drawn, abs=1.5)
+        # turning onto the heel at about 300 deg/s (+-3 deg/s spread, the flight fit's error)
+        assert 250.0 < trial.initial["angular_velocities_deg_per_s"]["foot"] < 350.0
+        # the fit's trajectory channel for a landing that is not heel-first
+        assert set(trial.angle_track_deg) == {"foot", "shank", "thigh", "trunk"}
+        assert trial.angle_track_time_s.size > 40         # 240 Hz over the 0.3 s the kinematics keeps
+
+
+def test_a_forefoot_subject_takes_the_same_draws_as_the_heel_first_one(spec):
+    template = {"truth": {"values": {"body_mass_kg": 85.0, "heel.normal.a": 2e10}}, "anthropometry": {},
+                "description": "", "drop_height_m": 0.43, "lab": {"plate": {}},
+                "landings": {"touchdown": {"angles_deg": {"foot": -92.0, "shank": -175.0}}}}
+    heel, heel_varied = subject_spec(spec, template)
+    fore, fore_varied = subject_spec({**spec, "landing": "forefoot"}, template)
+    for key in ("body_mass_kg", "drop_height_m", "plate", "heel_pad_a", "forward_m_per_s"):
+        assert fore_varied[key] == heel_varied[key]
+    assert fore_varied["touchdown_angles_deg"]["shank"] == heel_varied["touchdown_angles_deg"]["shank"]
+    assert heel["landings"]["touchdown"].get("first_contact", "heel") == "heel"
+    assert fore["landings"]["touchdown"]["first_contact"] == "metatarsal_heads"
+    assert fore["landings"]["touchdown"]["angular_velocities_deg_per_s"]["foot"] == 300.0
+    with pytest.raises(ValueError, match="heel or forefoot"):
+        subject_spec({**spec, "landing": "toe"}, template)
