@@ -27,6 +27,10 @@ from model.results_table import build_table, frame_point, summarize
 # forces by < 0.02 % and angles by < 0.002 deg (benchmarks/README.md).
 DEFAULT_RTOL = 1e-5
 DEFAULT_ATOL = 1e-7
+# sets per chunk of a batch: the first chunk starts integrating after this many packs (about 0.3 ms
+# each), and a chunk's own cost (stacking, the kernel call: about 0.1 ms) is under 1 % of its sets'
+# integration (about 2.5 ms each)
+PIPELINE_CHUNK = 16
 
 
 class SimulationResult:
@@ -138,23 +142,19 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
                    max_steps: int = 200_000, threads: int | None = None) -> list[SimulationResult]:
     """``simulate`` for many parameter sets, run in parallel threads (default: one per CPU).
 
-    Sets with the same structure (same components) are stacked and integrated
-    together; tables are built only when a result's ``.table`` is read.
+    The sets are packed one by one in this thread (Python, on the GIL) while
+    the chunks already packed integrate in the pool (the kernel releases the
+    GIL), so packing overlaps the integration. Sets with the same structure (same
+    components) are stacked and integrated together, in chunks of at most
+    ``PIPELINE_CHUNK``; each set's integration is independent of the others
+    in its chunk, so the results do not depend on the chunking. Tables are
+    built only when a result's ``.table`` is read.
     """
-    params_list = [_as_parameters(p) for p in params_list]
     threads = max(1, int(threads or os.cpu_count() or 1))
     t_out = _output_times(duration_s, output_rate_hz)
-    packed = [pack(p, variant=variant) for p in params_list]
-    results: list = [None] * len(packed)
-    groups: dict = {}
-    for i, item in enumerate(packed):
-        # same shapes, kinds and states per component (a reflex's lag states exist only when it is on)
-        key = tuple(a.shape for a in item.arrays) + (tuple(item.arrays[5]), tuple(item.arrays[8]))
-        groups.setdefault(key, []).append(i)
-    chunks = []
-    for indices in groups.values():
-        size = max(1, -(-len(indices) // threads))
-        chunks += [indices[start:start + size] for start in range(0, len(indices), size)]
+    params_list = list(params_list)
+    chunk_size = max(1, min(PIPELINE_CHUNK, -(-len(params_list) // threads)))
+    sets, packed = [], []
 
     def run(indices):
         stacked = tuple(np.stack([packed[i].arrays[k] for i in indices])
@@ -164,10 +164,25 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
                                         float(max_step_s), int(max_steps))
 
     announce_compile(integrate_batch)
-    with ThreadPoolExecutor(max_workers=threads) as pool:    # the kernel releases the GIL
-        for indices, (y_out, status, steps, observed, output_max) in pool.map(run, chunks):
+    futures, pending = [], {}
+    with ThreadPoolExecutor(max_workers=threads) as pool:
+        for item in params_list:
+            params = _as_parameters(item)
+            one = pack(params, variant=variant)
+            sets.append(params)
+            packed.append(one)
+            # same shapes, kinds and states per component (a reflex's lag states exist only when it is on)
+            key = tuple(a.shape for a in one.arrays) + (tuple(one.arrays[5]), tuple(one.arrays[8]))
+            group = pending.setdefault(key, [])
+            group.append(len(packed) - 1)
+            if len(group) == chunk_size:
+                futures.append(pool.submit(run, pending.pop(key)))
+        futures += [pool.submit(run, group) for group in pending.values()]
+        results: list = [None] * len(packed)
+        for future in futures:
+            indices, (y_out, status, steps, observed, output_max) = future.result()
             for j, i in enumerate(indices):
-                results[i] = SimulationResult(packed[i], params_list[i], variant, t_out, y_out[j],
+                results[i] = SimulationResult(packed[i], sets[i], variant, t_out, y_out[j],
                                               int(status[j]), int(steps[j]), output_max[j],
                                               observed=tuple(array[j] for array in observed))
     return results

@@ -67,12 +67,14 @@ def _outputs(results) -> np.ndarray:
 
 def _scaled_sets(params, items, factors):
     """One parameter set per row of ``factors`` (n, len(items))."""
+    start = {address: float(parameter_value(params, address))
+             for item in items for address in (item["address"], *item["tied"])}
     sets = []
     for row in factors:
         values = {}
         for item, factor in zip(items, row):
             for address in (item["address"], *item["tied"]):
-                values[address] = float(parameter_value(params, address)) * float(factor)
+                values[address] = start[address] * float(factor)
         try:
             sets.append(updated(params, values=values))
         except ParameterError:
