@@ -9,7 +9,8 @@ import pytest
 from benchmarks.diagnosis.__main__ import progress_line
 from benchmarks.diagnosis.run import code_fingerprint
 from benchmarks.diagnosis.score import load_records
-from benchmarks.diagnosis.suite import every_case, all_cases, jobs, load
+from benchmarks.diagnosis.suite import all_cases, cases, every_case, jobs, load
+from model.library import CANDIDATES
 
 
 def _write(folder, case, arm, code):
@@ -47,13 +48,18 @@ def test_seed_ranges_do_not_overlap():
 
 def test_every_subset_is_made_of_the_full_suites_cases():
     """A heel-first subset's cases are the full suite's; a forefoot subset's are the same seeds and
-    effects under names of their own, never a heel-first case's name."""
+    effects under names of their own, never a heel-first case's name (an entry swept on forefoot
+    landings only has no heel-first twin: its seeds are its own)."""
     full = all_cases()
+    seeds = {spec["seed"] for spec in full.values()}
     for name, subset in load()["subsets"].items():
         forefoot = subset.get("landing", "heel") == "forefoot"
         for case_name, spec in all_cases(subset=name).items():
             assert (case_name in full) != forefoot
             same = case_name.replace("-ff-", "-") if forefoot else case_name
+            if forefoot and set(spec.get("extension") or {}) - set(CANDIDATES["heel"]):
+                assert same not in full and spec["seed"] not in seeds
+                continue
             assert full[same]["seed"] == spec["seed"]
             assert full[same].get("extension") == spec.get("extension")
             assert spec.get("landing", "heel") == ("forefoot" if forefoot else "heel")
@@ -165,3 +171,14 @@ def test_a_forefoot_case_lands_on_the_forefoot_and_records_its_trajectories():
     # the foot turns onto the heel: flatter by the end of the span than at touchdown
     foot = trial.angle_track_deg["foot"]
     assert foot[-1] < foot[0] - 10.0
+
+
+def test_a_heel_first_suite_never_sweeps_an_entry_it_does_not_try_and_a_subset_cannot_ask_for_one():
+    suite = load()
+    assert "stretch_reflex" not in {spec.get("sweep", {}).get("extension") for spec in all_cases().values()}
+    assert any(spec.get("sweep", {}).get("extension") == "stretch_reflex"
+               for spec in all_cases(subset="forefoot", ranges=("development",)).values())
+    suite["subsets"]["quick"] = {**suite["subsets"]["quick"], "extensions": {"stretch_reflex": [10.0]}}
+    with pytest.raises(SystemExit, match=r"subsets\.quick\.extensions\.stretch_reflex: expected an entry swept "
+                                         r"on heel-first landings"):
+        cases("development", subset="quick", suite=suite)

@@ -197,6 +197,11 @@ def test_decision_with_a_threshold_per_extension():
               "structure_threshold": 2.0, "whiteness_p": 1e-9}
     out = decision.decide(base, [flexible, specific], None, **limits)
     assert out["chosen"] is specific
+    # an entry without a threshold in the landing's thresholds (calibrated on other landings) cannot
+    # be accepted, however much it removes
+    reflex = _candidate(["stretch_reflex"], 0.9, 0.5, 80.0)
+    assert decision.threshold_of(reflex, limits["reduction_threshold"]) == float("inf")
+    assert decision.decide(base, [reflex], None, **limits)["chosen"] is None
 
 
 def test_the_mismatch_window_is_the_run_of_bins_around_the_peak():

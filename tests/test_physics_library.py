@@ -12,7 +12,8 @@ import yaml
 
 from model import parameter_value
 from model.errors import ParameterError
-from model.library import ENTRIES, EXTENSIONS, NOT_YET_CANDIDATES, apply_all, measure_extension, measure_signature
+from model.library import (CANDIDATES, ENTRIES, EXTENSIONS, NOT_YET_CANDIDATES, apply_all, candidates, measure_extension,
+                           measure_signature)
 from model.library.report import markdown, page_section
 from model.simulation import simulate
 
@@ -268,11 +269,17 @@ def test_plate_dynamics_records_a_lagging_force_and_leaves_the_body_alone():
     assert np.abs(table.grf_y_n - table.grf_contact_y_n).max() > 0.05 * peak
 
 
-def test_the_diagnosis_tries_every_entry_but_those_it_has_no_threshold_for():
-    assert set(EXTENSIONS) | set(NOT_YET_CANDIDATES) == set(ENTRIES)
-    assert not set(EXTENSIONS) & set(NOT_YET_CANDIDATES)
+def test_the_diagnosis_tries_on_each_landing_exactly_the_entries_calibrated_on_it():
+    assert CANDIDATES["heel"] == tuple(EXTENSIONS)
+    assert set(CANDIDATES["heel"]) | set(NOT_YET_CANDIDATES) == set(ENTRIES)
+    assert not set(CANDIDATES["heel"]) & set(NOT_YET_CANDIDATES)
+    assert set(CANDIDATES["forefoot"]) == set(ENTRIES)
     calibration = yaml.safe_load((ROOT / "pipeline" / "diagnosis" / "calibration.yaml").read_text())
-    assert set(calibration["reduction_thresholds"]) - {"pair"} == set(EXTENSIONS)
+    assert set(calibration["reduction_thresholds"]) - {"pair"} == set(candidates("heel"))
+    for landing, section in calibration["landings"].items():
+        assert set(section["reduction_thresholds"]) - {"pair"} == set(candidates(landing))
+    with pytest.raises(ParameterError, match=r"^landing: expected one of \['forefoot', 'heel'\]"):
+        candidates("toe")
 
 
 def test_the_reflex_resists_the_rotation_after_its_delay():

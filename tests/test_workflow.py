@@ -463,6 +463,10 @@ def test_a_subjects_widened_fit_bounds_reach_its_fit_diagnosis_and_report_alone(
     fit_bounds = json.loads((processed / "opencap-s5" / "fit" / "fit.json").read_text())["objective"]["bounds"]
     ranking = json.loads((processed / "opencap-s5" / "diagnosis" / "ranking.json").read_text())
     assert ranking["bounds"] and all(fit_bounds[a] == pytest.approx(b) for a, b in ranking["bounds"].items())
+    # a forefoot-first subject: the score test tries the candidates of its landing, the reflex among them
+    from model.library import CANDIDATES
+    assert ranking["landing"] == "forefoot" and ranking["candidates"] == list(CANDIDATES["forefoot"])
+    assert {r["name"] for r in ranking["ranked"]} == set(CANDIDATES["forefoot"])
     assert (processed / "opencap-s5" / "diagnosis.json").is_file()
     text = joined(pdf_text(work / "reports" / "opencap-s5" / "validation.pdf")[0])
     assert "fit.pad_bound_factor 30.0 raw/opencap-s5/subject.yaml options:" in text

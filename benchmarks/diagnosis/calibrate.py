@@ -55,17 +55,17 @@ def order_statistic(values, quantile: float = QUANTILE) -> tuple:
     return float(values[k - 1]), k, (n + 1 - k) / (n + 1)
 
 
-def per_extension(records: list, *, quantile: float = QUANTILE) -> dict:
+def per_extension(records: list, *, quantile: float = QUANTILE, landing: str = "heel") -> dict:
     """Thresholds per extension (and for a pair's excess over the best single): tau_X = c s_X.
 
     s_X, the extension's own null scale: the 75 % quantile of its null reductions max(D_X, 0) (0
     where it was not refitted), floored at the median |D| of every null refit (an extension the nulls never move gets the suite's typical spread);
     c: the distribution-free 95 % order statistic of the studentised maximum max_X D_X / s_X over
     the nulls, so that the rule with every tau_X keeps a new null below all of them with
-    probability >= 95 %."""
-    from model.library import EXTENSIONS
+    probability >= 95 %. One threshold per candidate of the ``landing`` (model.library.CANDIDATES)."""
+    from model.library import candidates
 
-    names = list(EXTENSIONS) + ["pair"]
+    names = list(candidates(landing)) + ["pair"]
     table, every = [], []
     for record in records:
         row = dict.fromkeys(names, 0.0)
@@ -93,7 +93,7 @@ KINDS = {"null": "model-made (the model's own output with nuisance, cases.py)",
          "generator_null": "generator-made (pipeline.synthetic's files through the workflow's adapters, generated.py)"}
 
 
-def calibrate(records: list, *, quantile: float = QUANTILE) -> dict:
+def calibrate(records: list, *, quantile: float = QUANTILE, landing: str = "heel") -> dict:
     """The thresholds from the calibration nulls' method records, each the larger of the model-made
     and the generator-made nulls' own (when both kinds are there): a threshold that bounds each kind's
     false-positive rate, rather than one of a mixture in which the rarer kind could exceed it often."""
@@ -105,7 +105,7 @@ def calibrate(records: list, *, quantile: float = QUANTILE) -> dict:
         mine = [row for row in rows if row["kind"] == kind]
         d, k, p = order_statistic([r["d_star"] for r in mine], quantile)
         s, _, _ = order_statistic([r["structure"] for r in mine], quantile)
-        per = per_extension(group, quantile=quantile)
+        per = per_extension(group, quantile=quantile, landing=landing)
         seeds = sorted(r["seed"] for r in mine)
         per_kind[kind] = {
             "what": KINDS[kind], "cases": len(mine), "seeds": f"{seeds[0]}-{seeds[-1]}",
@@ -161,7 +161,7 @@ def main(argv=None) -> int:
     names = [r["spec"]["name"] for r in records]
     if len(set(names)) < len(names):
         raise SystemExit(f"{', '.join(args.folders)}: a calibration null is in more than one folder")
-    result = calibrate(records)
+    result = calibrate(records, landing=args.landing)
     if args.landing != "heel":
         result["provenance"]["suite"] = ("benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (null "
                                          "subjects landing forefoot first: model-made with nuisance, cases.py; "

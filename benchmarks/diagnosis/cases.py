@@ -50,7 +50,7 @@ from scipy.signal import butter, lfilter, lfilter_zi
 
 from model import parse_parameters, simulate
 from model.files import read_parameter_file
-from model.library import EXTENSIONS
+from model.library import ENTRIES
 
 ROOT = Path(__file__).resolve().parents[2]
 SEED_FILE = ROOT / "model" / "params" / "pain_challis_2006.yaml"
@@ -260,8 +260,8 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
         add_out_of_library(truth, spec["out_of_library"])
     extensions = spec.get("extension") or {}
     for name, values in extensions.items():
-        truth = EXTENSIONS[name].apply(truth, **(values or {}))
-        answer["extension"] = {n: EXTENSIONS[n].values(truth, v or {}) for n, v in extensions.items()}
+        truth = ENTRIES[name].apply(truth, **(values or {}))
+        answer["extension"] = {n: ENTRIES[n].values(truth, v or {}) for n, v in extensions.items()}
     if "plate_dynamics" in extensions:
         nuisance["amplifier_cutoff_hz"] = None    # the extension holds the plate's own amplifier
     truth_params = parse_parameters(truth)

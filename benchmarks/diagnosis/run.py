@@ -131,7 +131,7 @@ def _oracle_gains(case, context, *, names: list, values: dict, out_of_library=No
     """Held-out RMS [% peak] of the base, (a) the structure fitted from the a-priori model, (b) the
     candidate refit from the fitted base at ``values``; gains 1 - after / base."""
     from model import parse_parameters
-    from model.library import EXTENSIONS
+    from model.library import ENTRIES
     from pipeline.diagnosis.noise import noise_estimates
     from pipeline.diagnosis.select import held_out_metrics, mean_rms, refit
     from pipeline.fit.staged import staged_fit
@@ -144,7 +144,7 @@ def _oracle_gains(case, context, *, names: list, values: dict, out_of_library=No
         from benchmarks.diagnosis.cases import add_out_of_library
         add_out_of_library(mapping, out_of_library)
     for name in names:
-        mapping = EXTENSIONS[name].apply(mapping, **values[name])
+        mapping = ENTRIES[name].apply(mapping, **values[name])
     t0 = time.perf_counter()
     structure = parse_parameters(mapping)
     from_apriori = _prepared(case, staged_fit(structure, fit_trial=case.trials[0], options=_options()[0]).params)
@@ -168,7 +168,7 @@ def _oracle_gains(case, context, *, names: list, values: dict, out_of_library=No
 def oracle_job(spec: dict, base: dict, arm: str) -> dict:
     """The oracle arm: the truth's own structure (arm "oracle"), or on a null one library extension
     at its defaults (arm "oracle-<extension>")."""
-    from model.library import EXTENSIONS
+    from model.library import ENTRIES
 
     started = time.perf_counter()
     case, context = _context(spec, base)
@@ -177,9 +177,9 @@ def oracle_job(spec: dict, base: dict, arm: str) -> dict:
         names, values = list(truth), truth
     else:
         name = arm.removeprefix("oracle-")
-        if name not in EXTENSIONS:
-            raise SystemExit(f"arm {arm!r}: expected oracle-<one of {', '.join(EXTENSIONS)}>")
-        names, values = [name], {name: EXTENSIONS[name].values(case.model.to_mapping(), {})}
+        if name not in ENTRIES:
+            raise SystemExit(f"arm {arm!r}: expected oracle-<one of {', '.join(ENTRIES)}>")
+        names, values = [name], {name: ENTRIES[name].values(case.model.to_mapping(), {})}
     gains = _oracle_gains(case, context, names=names, values=values,
                           out_of_library=case.answer.get("out_of_library") if arm == "oracle" else None)
     return {"spec": spec, "answer": case.answer, "arm": arm, "names": names, "values": values, **gains,

@@ -82,15 +82,17 @@ def predicted_label(diagnosis: dict) -> str:
 
 
 def oracle_thresholds(records: dict) -> dict:
-    """extension -> the detection threshold from the calibration nulls' oracle-<extension> records."""
-    from model.library import EXTENSIONS
+    """extension -> the detection threshold from the calibration nulls' oracle-<extension> records
+    (every heel-first candidate, and any other entry the records have oracle nulls for)."""
+    from model.library import ENTRIES, EXTENSIONS
 
     gains = defaultdict(list)
     for name, arms in records.items():
         for arm, record in arms.items():
             if name.startswith("cal-") and arm.startswith("oracle-"):
                 gains[arm.removeprefix("oracle-")].append(record["gain"])
-    return {e: {**stats.detection_threshold(gains[e]), "null_gains": sorted(gains[e])} for e in EXTENSIONS}
+    return {e: {**stats.detection_threshold(gains[e]), "null_gains": sorted(gains[e])} for e in ENTRIES
+            if e in EXTENSIONS or gains[e]}
 
 
 def pooled_only(thresholds: dict) -> dict:
@@ -182,8 +184,8 @@ def _rate(rows, test) -> dict:
 
 
 def summary(rows: list) -> dict:
-    """The fixed measures over one seed range's rows."""
-    from model.library import EXTENSIONS
+    """The fixed measures over one seed range's rows (per library entry swept in them)."""
+    from model.library import ENTRIES
 
     sweep = [r for r in rows if r["kind"] == "sweep"]
     in_library = [r for r in rows if r["kind"] in ("sweep", "pair")]
@@ -192,7 +194,7 @@ def summary(rows: list) -> dict:
              "generator": [r for r in rows if r["kind"] == "generator_null"]}
     every_null = nulls["model"] + nulls["generator"]
     power, mds, oracle_mds = {}, {}, {}
-    for name in EXTENSIONS:
+    for name in ENTRIES:
         mine = [r for r in sweep if r["sweep"]["extension"] == name]
         if not mine:
             continue
@@ -219,11 +221,11 @@ def summary(rows: list) -> dict:
     detectable = [r for r in sweep if r.get("detectable")]
     of = lambda rows, n: [r for r in rows if r["sweep"]["extension"] == n]          # noqa: E731
     identification = stats.balanced_accuracy({n: (sum(r["correct"] for r in of(detectable, n)),
-                                                  len(of(detectable, n))) for n in EXTENSIONS})
+                                                  len(of(detectable, n))) for n in ENTRIES})
     improves = stats.balanced_accuracy({n: (sum(named_and_improves(r) for r in of(detectable, n)),
-                                            len(of(detectable, n))) for n in EXTENSIONS})
+                                            len(of(detectable, n))) for n in ENTRIES})
     by_extension = {}
-    for name in EXTENSIONS:
+    for name in ENTRIES:
         mine, seen = of(sweep, name), of(detectable, name)
         if not mine:
             continue

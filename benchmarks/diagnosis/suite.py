@@ -46,8 +46,10 @@ def _sweep(suite: dict, extensions: dict, seeds_per_size: int, prefix: str, star
 
 
 def full_subset(suite: dict) -> dict:
-    """The whole suite in the form of a subset (suite.yaml ``subsets``)."""
-    return {"extensions": {n: s["sizes"] for n, s in suite["sweep"]["extensions"].items()},
+    """The whole suite in the form of a subset (suite.yaml ``subsets``): heel-first landings, so the
+    entries swept on them (a sweep's ``landings``, default heel)."""
+    return {"extensions": {n: s["sizes"] for n, s in suite["sweep"]["extensions"].items()
+                           if "heel" in s.get("landings", ["heel"])},
             "seeds_per_size": suite["sweep"]["seeds_per_size"], "model_nulls": suite["nulls"]["model"],
             "generator_nulls": suite["nulls"]["generator"],
             "calibration_nulls": suite["calibration"]["nulls"],
@@ -76,6 +78,7 @@ def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -
     landing = q.get("landing", "heel")
     if landing != "heel":
         prefix = f"{prefix}-ff"
+    _check_candidates(suite, q["extensions"], landing, subset)
     if which == "calibration":
         n = max(q["calibration_nulls"], q["oracle_nulls"])
         out = [{"name": f"{prefix}-null-r{k + 1:02d}", "seed": start + k, "kind": "null", "nuisance": True,
@@ -105,6 +108,18 @@ def cases(which: str, *, subset: str | None = None, suite: dict | None = None) -
     return _landing(out, landing)
 
 
+def _check_candidates(suite: dict, extensions: dict, landing: str, subset: str | None) -> None:
+    """A subset sweeps only entries the diagnosis tries on its landing, and only those whose sweep
+    (suite.yaml ``sweep.extensions``) says it is made for that landing."""
+    from model.library import candidates
+
+    for name in extensions:
+        sweep = suite["sweep"]["extensions"].get(name)
+        if name not in candidates(landing) or sweep is None or landing not in sweep.get("landings", ["heel", landing]):
+            raise SystemExit(f"benchmarks/diagnosis/suite.yaml: subsets.{subset}.extensions.{name}: expected an "
+                             f"entry swept on {landing}-first landings, one of {list(candidates(landing))}")
+
+
 def _landing(specs: list, landing: str) -> list:
     """The specs with their landing (cases.py ``landing``; heel-first specs keep their old form)."""
     if landing == "heel":
@@ -132,10 +147,10 @@ def every_case() -> dict:
 def oracle_extensions(specs) -> list:
     """The library extensions whose oracle null distribution the cases ``specs`` need: those they
     carry (a sweep's, a pair's), in the library's order."""
-    from model.library import EXTENSIONS
+    from model.library import ENTRIES
 
     carried = {n for spec in specs for n in (spec.get("extension") or {})}
-    return [e for e in EXTENSIONS if e in carried]
+    return [e for e in ENTRIES if e in carried]
 
 
 def jobs(*, subset: str | None = None, ranges=("development", "final"), recalibrate: bool = False) -> list[tuple]:

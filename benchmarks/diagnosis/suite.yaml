@@ -71,6 +71,13 @@ sweep:                          # each library extension at log-spaced sizes, fr
       # natural frequency 1500, 900, 550, 330, 200 Hz (tau = 1 / (2 pi f); bound 1.06e-3 s = 150 Hz)
       sizes: [1.061e-4, 1.768e-4, 2.894e-4, 4.823e-4, 7.958e-4]
       fixed: {}
+    stretch_reflex:             # a candidate for forefoot-first landings only (model.library.CANDIDATES)
+      size: gain_n_m_s_per_rad
+      unit: N m s/rad
+      # bound 200; default 20 (the seed's joint damping is 29-57 N m s/rad); delay 40 ms, the default
+      sizes: [5.0, 10.0, 20.0, 40.0, 80.0]
+      fixed: {delay_s: 0.04}
+      landings: [forefoot]
 nulls:
   model: 30                     # model-level nulls per range (cases.py): the false-positive rate's n
   # generator-made nulls per range (generated.py: pipeline.synthetic's files through the workflow's
@@ -139,14 +146,15 @@ subsets:
     oracle_nulls: 19
   forefoot:                     # forefoot-first landings (cases.py and generated.py landing: forefoot):
     # the false-positive rate against the forefoot thresholds on 20 model-made and 10 generator-made
-    # nulls a range (30 nulls: one-sided 95 % bound 9.5 % at none) and what the method sees of three
-    # effects at two sizes; the oracle's null distribution from 4 forefoot calibration nulls (its
+    # nulls a range (30 nulls: one-sided 95 % bound 9.5 % at none) and what the method sees of four
+    # effects at two sizes, the stretch reflex among them (a candidate on these landings only); the oracle's null distribution from 4 forefoot calibration nulls (its
     # largest gain: a coarse 80 % order statistic)
     landing: forefoot
     extensions:
       viscera: [4.0, 14.0]
       heel_pad_bottoming: [1.0e+9, 1.0e+10]
       torque_onset: [0.02, 0.08]
+      stretch_reflex: [10.0, 40.0]
     seeds_per_size: 1
     model_nulls: 20
     generator_nulls: 10

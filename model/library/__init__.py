@@ -10,11 +10,13 @@ base, and its measured signature (docs/physics-library.md).
 Used by the diagnosis stage (which extension explains a residual) and the
 synthetic-subject generator (physics hidden in a subject's truth).
 
-``ENTRIES`` is the whole library; ``EXTENSIONS`` the entries the diagnosis
-tries, those the benchmark sweeps and the calibration gives a threshold. An
-entry outside it (``NOT_YET_CANDIDATES``) follows the same contract and can be
-applied and fitted by hand, but the diagnosis does not name it: a verdict
-needs a threshold calibrated with the very search it guards.
+``ENTRIES`` is the whole library; ``CANDIDATES`` the entries the diagnosis
+tries, per kind of landing: those the benchmark sweeps on landings of that
+kind and their calibration gives a threshold (a verdict needs a threshold
+calibrated with the very search it guards). ``EXTENSIONS`` are the heel-first
+candidates, which every landing tries; an entry that is a candidate for no
+landing, or not for this one, follows the same contract and can be applied and
+fitted by hand (``NOT_YET_CANDIDATES`` says for which landings and why).
 """
 from __future__ import annotations
 
@@ -29,12 +31,24 @@ from model.library.signature import measure_extension, measure_signature
 EXTENSIONS = {module.EXTENSION.name: module.EXTENSION
               for module in (viscera, heel_pad_bottoming, heel_pad_hysteresis, torque_onset, arm_mass,
                              cubic_coupling, plate_dynamics)}
-# name -> why it is not tried by the diagnosis yet
-NOT_YET_CANDIDATES = {stretch_reflex.NAME: "not swept by the diagnosis benchmark and without a calibrated threshold"}
 ENTRIES = {**EXTENSIONS, stretch_reflex.NAME: stretch_reflex.EXTENSION}
+# landing (the diagnosis's rank record: heel | forefoot) -> the entries it tries, in the library's order.
+# The reflex only where the muscles are pre-activated and stretched by a landing on the forefoot, and
+# only there is it swept and calibrated (benchmarks/diagnosis/suite.yaml, forefoot subsets).
+CANDIDATES = {"heel": tuple(EXTENSIONS), "forefoot": tuple(EXTENSIONS) + (stretch_reflex.NAME,)}
+# name -> for which landings it is not tried, and why
+NOT_YET_CANDIDATES = {stretch_reflex.NAME: "heel-first landings: not swept on them by the diagnosis benchmark and "
+                                           "without a threshold calibrated on them"}
 
-__all__ = ["ENTRIES", "EXTENSIONS", "NOT_YET_CANDIDATES", "Extension", "Parameter", "Signature", "apply_all", "measure_extension",
-           "measure_signature"]
+__all__ = ["CANDIDATES", "ENTRIES", "EXTENSIONS", "NOT_YET_CANDIDATES", "Extension", "Parameter", "Signature",
+           "apply_all", "candidates", "measure_extension", "measure_signature"]
+
+
+def candidates(landing: str | None) -> tuple:
+    """The entries the diagnosis tries on a ``landing`` (None: heel first)."""
+    if (landing or "heel") not in CANDIDATES:
+        raise ParameterError("landing", f"one of {sorted(CANDIDATES)}", repr(landing))
+    return CANDIDATES[landing or "heel"]
 
 
 def apply_all(mapping, extensions: Mapping, /) -> dict:

@@ -59,7 +59,7 @@ def markdown(base_path=SEED, measured=None) -> str:
     for name, extension in ENTRIES.items():
         records = measured[name] if measured is not None else measure_extension(extension, seed)
         written = extension.signature
-        status = ([f"Not yet tried by the diagnosis: {NOT_YET_CANDIDATES[name]}.", ""]
+        status = ([f"Not tried by the diagnosis on {NOT_YET_CANDIDATES[name]}.", ""]
                   if name in NOT_YET_CANDIDATES else [])
         lines += [f"### `{name}`", "", extension.description, "", *status, *_parameters(extension, seed), "",
                   f"Signature: {written.summary}", "",

@@ -94,11 +94,13 @@ def delta_ic(candidate: dict, base: dict) -> float:
 
 def threshold_of(candidate: dict, reduction_threshold) -> float:
     """The candidate's reduction threshold: one number for every candidate, or a mapping by
-    extension name (a pair under "pair"), calibrated per extension (docs/diagnosis.md)."""
+    extension name (a pair under "pair"), calibrated per extension (docs/diagnosis.md). An entry
+    the mapping has no threshold for (a candidate of this landing only, judged by thresholds
+    calibrated on another) cannot be accepted: infinity."""
     if isinstance(reduction_threshold, (int, float)):
         return float(reduction_threshold)
     key = candidate["names"][0] if len(candidate["names"]) == 1 else "pair"
-    return float(reduction_threshold[key])
+    return float(reduction_threshold.get(key, math.inf))
 
 
 def accepted(candidate: dict, *, reduction_threshold) -> bool:

@@ -21,7 +21,7 @@ from __future__ import annotations
 import numpy as np
 
 from model import simulate_batch
-from model.library import EXTENSIONS, measure_signature
+from model.library import ENTRIES, EXTENSIONS, measure_signature
 from pipeline.diagnosis.candidates import probe_shapes
 from pipeline.fit.residuals import fit_columns, trial_residuals
 
@@ -99,8 +99,8 @@ def probe(params, trials, /, *, base_residual, jacobian, shifts, objective, n_pr
     mapping = params.to_mapping()
     shapes, owners = [], []
     for name in names:
-        for values in probe_shapes(EXTENSIONS[name], mapping):
-            shapes.append(EXTENSIONS[name].apply(mapping, **values))
+        for values in probe_shapes(ENTRIES[name], mapping):
+            shapes.append(ENTRIES[name].apply(mapping, **values))
             owners.append((name, values))
     from model import parse_parameters
     sims = simulate_sets([params] + [parse_parameters(s) for s in shapes], trials, duration_s=duration_s,

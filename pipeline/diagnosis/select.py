@@ -27,7 +27,7 @@ from dataclasses import replace
 import numpy as np
 
 from model import parse_parameters, simulate
-from model.library import EXTENSIONS
+from model.library import ENTRIES
 from pipeline.diagnosis.candidates import clip_start, free_parameters, outer_grid, read_back
 from pipeline.fit.engine import fit
 from pipeline.fit.metrics import grf_metrics
@@ -112,13 +112,13 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
     mapping = base.to_mapping()
     starts = {}
     for name in names:
-        extension, record = EXTENSIONS[name], probes[name]
+        extension, record = ENTRIES[name], probes[name]
         values = dict(record["values"])
         size = next(p for p in extension.parameters if p.name == extension.size)
         estimate = values[size.name] * max(record["size_factor"], 0.2)
         values[size.name] = min(max(estimate, 1e-3 * size.high), 0.9 * size.high)
         starts[name] = values
-    grids = [outer_grid(name, starts[name][EXTENSIONS[name].size], EXTENSIONS[name]) for name in names]
+    grids = [outer_grid(name, starts[name][ENTRIES[name].size], ENTRIES[name]) for name in names]
     best = None
     combos = list(_product(grids))
     title = " + ".join(names)
@@ -130,7 +130,7 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
             say(f"at most {max_evaluations} evaluations" + (f" ({outer})" if outer else ""))
         extended = mapping
         for name, outer in zip(names, combo):
-            extended = EXTENSIONS[name].apply(extended, **{**starts[name], **outer})
+            extended = ENTRIES[name].apply(extended, **{**starts[name], **outer})
         params = parse_parameters(extended)
         added = [p for name in names for p in free_parameters(name, params)]
         start = clip_start(added, params)

@@ -25,6 +25,7 @@ import math
 import numpy as np
 
 from model import simulate
+from model.library import candidates
 from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.candidates import parameter_intervals
 from pipeline.diagnosis.features import state_features
@@ -167,16 +168,18 @@ def rank(context: Context) -> dict:
     first = c.fit_trials[0]
     time, residual = grf_errors_n(c.base, first, shift_s=c.shifts[first.name], rate_hz=c.rate_hz,
                                   span_s=c.objective.end_s)
+    landing = "heel" if all(heel_first(t) for t in c.fit_trials) else "forefoot"
     ranked = probe(c.base, c.fit_trials, base_residual=c.base_fit.residual_vector, jacobian=c.base_fit.jacobian,
                    shifts=c.shifts, objective=c.objective, n_priors=len(c.base_fit.residuals["_priors"]),
                    grf_residual_bw={"time_s": time, "residual": residual, "scale": float(np.ptp(first.grf_y_n))},
-                   duration_s=c.objective.end_s + 2 * first.sample_interval_s, rate_hz=c.rate_hz)
+                   extensions=candidates(landing), duration_s=c.objective.end_s + 2 * first.sample_interval_s,
+                   rate_hz=c.rate_hz)
     base_bic = bic(c.base, c.fit_trials, shifts=c.shifts, noise_n=noise["plate_noise_n"], rate_hz=c.rate_hz,
                    added=0, span_s=c.objective.end_s)
     out = {"noise": noise, "locations": locations, "ranked": ranked, "span_s": c.objective.end_s,
            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out],
            "base_at_bounds": base_at_bounds(c.free, c.base_fit.values), "channels": channels(c.objective),
-           "landing": "heel" if all(heel_first(t) for t in c.fit_trials) else "forefoot",
+           "landing": landing, "candidates": list(candidates(landing)),
            "generic": generic_gain(sets["fit"], sets["held_out"]) if sets["held_out"] else None}
     if not c.held_out:
         # one landing: the base has no held-out summary (None, so nothing can read in-sample numbers as

@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from model import parse_parameters, updated
 from model.errors import ParameterError
-from model.library import EXTENSIONS
+from model.library import ENTRIES
 from pipeline.errors import InputError
 
 
@@ -24,10 +24,10 @@ def truth_parameters(base: dict, /, *, values=None, extensions=None) -> dict:
     except ParameterError as error:
         raise InputError(None, f"truth.values: {error.path}", error.expected, error.got) from None
     for name, settings in (extensions or {}).items():
-        if name not in EXTENSIONS:
-            raise InputError(None, f"truth.extensions.{name}", f"one of {sorted(EXTENSIONS)}", repr(name))
+        if name not in ENTRIES:
+            raise InputError(None, f"truth.extensions.{name}", f"one of {sorted(ENTRIES)}", repr(name))
         try:
-            mapping = EXTENSIONS[name].apply(mapping, **(settings or {}))
+            mapping = ENTRIES[name].apply(mapping, **(settings or {}))
         except ParameterError as error:
             raise InputError(None, f"truth.extensions.{name}: {error.path}", error.expected, error.got) from None
     return parse_parameters(mapping).to_mapping()
