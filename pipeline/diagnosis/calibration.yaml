@@ -654,22 +654,24 @@ provenance:
     kind: generator_null
 landings:
   forefoot:
-    reduction_threshold: 0.4749991302880876
+    reduction_threshold: 0.5389723831271744
     reduction_thresholds:
-      viscera: 0.5443971701848108
+      viscera: 1.5970447556341267
       heel_pad_bottoming: 0.34456832493675993
       heel_pad_hysteresis: 0.34456832493675993
       torque_onset: 0.34456832493675993
       arm_mass: 0.34456832493675993
       cubic_coupling: 0.34456832493675993
-      plate_dynamics: 0.6249917813086195
+      plate_dynamics: 0.5739335784326999
+      stretch_reflex: 0.7771207346317969
       pair: 0.34456832493675993
-    structure_threshold_percent: 1.1832796047272425
+    structure_threshold_percent: 2.8693882179664567
     provenance:
-      suite: 'benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (model-made
-        null subjects landing forefoot first, cases.py; no generator-made ones)'
-      seeds: 1000-1058
-      cases: 59
+      suite: 'benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (null subjects
+        landing forefoot first: model-made with nuisance, cases.py; generator-made,
+        generated.py)'
+      seeds: 1000-9019
+      cases: 79
       quantile: 0.95
       why: 'each threshold at the 95 % quantile of its null statistic, the larger
         of the two kinds'': false-positive rate <= 5 % + 5 % = 10 % (union bound)
@@ -683,7 +685,7 @@ landings:
         \ gets the suite's typical spread);\n    c: the distribution-free 95 % order\
         \ statistic of the studentised maximum max_X D_X / s_X over\n    the nulls,\
         \ so that the rule with every tau_X keeps a new null below all of them with\n\
-        \    probability >= 95 %."
+        \    probability >= 95 %. One threshold per candidate of the ``landing`` (model.library.CANDIDATES)."
       kinds:
         'null':
           what: model-made (the model's own output with nuisance, cases.py)
@@ -694,28 +696,64 @@ landings:
           reduction_threshold: 0.4749991302880876
           structure_threshold_percent: 1.1832796047272425
           reduction_thresholds:
-            viscera: 0.5443971701848108
+            viscera: 0.4999230794980934
             heel_pad_bottoming: 0.34456832493675993
             heel_pad_hysteresis: 0.34456832493675993
             torque_onset: 0.34456832493675993
             arm_mass: 0.34456832493675993
             cubic_coupling: 0.34456832493675993
-            plate_dynamics: 0.6249917813086195
+            plate_dynamics: 0.5739335784326999
+            stretch_reflex: 0.34456832493675993
             pair: 0.34456832493675993
           per_extension:
-            c: 6.228191127800414
+            c: 5.719384043189795
             scale:
               viscera: 0.08740855234111505
-              heel_pad_bottoming: 0.055323980569371156
-              heel_pad_hysteresis: 0.055323980569371156
-              torque_onset: 0.055323980569371156
-              arm_mass: 0.055323980569371156
-              cubic_coupling: 0.055323980569371156
+              heel_pad_bottoming: 0.06024570519041217
+              heel_pad_hysteresis: 0.06024570519041217
+              torque_onset: 0.06024570519041217
+              arm_mass: 0.06024570519041217
+              cubic_coupling: 0.06024570519041217
               plate_dynamics: 0.10034884422844381
-              pair: 0.055323980569371156
-            floor: 0.055323980569371156
+              stretch_reflex: 0.06024570519041217
+              pair: 0.06024570519041217
+            floor: 0.06024570519041217
             order_statistic: 'the 57-th smallest of 59: exceeded by a new null with
               probability 0.050'
+        generator_null:
+          what: generator-made (pipeline.synthetic's files through the workflow's
+            adapters, generated.py)
+          cases: 20
+          seeds: 9000-9019
+          order_statistic: 'the 20-th smallest of 20: a new null exceeds it with probability
+            0.048 (distribution-free), per statistic'
+          reduction_threshold: 0.5389723831271744
+          structure_threshold_percent: 2.8693882179664567
+          reduction_thresholds:
+            viscera: 1.5970447556341267
+            heel_pad_bottoming: 0.24325574293589458
+            heel_pad_hysteresis: 0.24325574293589458
+            torque_onset: 0.24325574293589458
+            arm_mass: 0.24325574293589458
+            cubic_coupling: 0.24325574293589458
+            plate_dynamics: 0.24325574293589458
+            stretch_reflex: 0.7771207346317969
+            pair: 0.24325574293589458
+          per_extension:
+            c: 3.55086765787761
+            scale:
+              viscera: 0.4497618355590016
+              heel_pad_bottoming: 0.06850600089142467
+              heel_pad_hysteresis: 0.06850600089142467
+              torque_onset: 0.06850600089142467
+              arm_mass: 0.06850600089142467
+              cubic_coupling: 0.06850600089142467
+              plate_dynamics: 0.06850600089142467
+              stretch_reflex: 0.21885375899824155
+              pair: 0.06850600089142467
+            floor: 0.06850600089142467
+            order_statistic: 'the 20-th smallest of 20: exceeded by a new null with
+              probability 0.048'
       decision_uses: reduction_thresholds (per extension; reduction_threshold is the
         pooled one, kept for comparison), structure_threshold_percent
       regenerate: python -m benchmarks.diagnosis --subset forefoot_calibration --recalibrate
@@ -747,14 +785,14 @@ landings:
         seed: 1003
         d_star: 0.10633327558966599
         best_single: 0.10633327558966599
-        pair_excess: -0.010235067244213636
+        pair_excess: 0.10438470531197741
         structure: 0.7326166739056068
         kind: 'null'
       - name: cal-ff-null-r05
         seed: 1004
-        d_star: 0.055323980569371156
-        best_single: 0.055323980569371156
-        pair_excess: 0.0
+        d_star: 0.10626195679113315
+        best_single: 0.10626195679113315
+        pair_excess: 0.00815381658058878
         structure: 0.6921535308481218
         kind: 'null'
       - name: cal-ff-null-r06
@@ -787,9 +825,9 @@ landings:
         kind: 'null'
       - name: cal-ff-null-r10
         seed: 1009
-        d_star: 0.07135983281608116
-        best_single: 0.07135983281608116
-        pair_excess: 0.029645270750374264
+        d_star: 0.10624218799394514
+        best_single: 0.10624218799394514
+        pair_excess: -0.041603504642062084
         structure: 0.5001760068947676
         kind: 'null'
       - name: cal-ff-null-r11
@@ -801,9 +839,9 @@ landings:
         kind: 'null'
       - name: cal-ff-null-r12
         seed: 1011
-        d_star: 0.05407681137793097
-        best_single: 0.05407681137793097
-        pair_excess: -0.06873354445530067
+        d_star: 0.1193273571060316
+        best_single: 0.1193273571060316
+        pair_excess: -0.04722490602456897
         structure: 0.792970434835758
         kind: 'null'
       - name: cal-ff-null-r13
@@ -878,9 +916,9 @@ landings:
         kind: 'null'
       - name: cal-ff-null-r23
         seed: 1022
-        d_star: 0.046582275645763005
-        best_single: 0.046582275645763005
-        pair_excess: -0.009566193469088047
+        d_star: 0.062765074363334
+        best_single: 0.062765074363334
+        pair_excess: 0.01963910881793751
         structure: 0.8624786701852654
         kind: 'null'
       - name: cal-ff-null-r24
@@ -915,7 +953,7 @@ landings:
         seed: 1027
         d_star: 0.34456832493675993
         best_single: 0.34456832493675993
-        pair_excess: 0.030741488370602088
+        pair_excess: 0.006072986830318761
         structure: 0.7795165849479189
         kind: 'null'
       - name: cal-ff-null-r29
@@ -962,23 +1000,23 @@ landings:
         kind: 'null'
       - name: cal-ff-null-r35
         seed: 1034
-        d_star: 0.06507828245749725
-        best_single: 0.03614791964661035
-        pair_excess: 0.06507828245749725
+        d_star: 0.11913563108110192
+        best_single: 0.11913563108110192
+        pair_excess: -0.04222879446628702
         structure: 0.7464936752377371
         kind: 'null'
       - name: cal-ff-null-r36
         seed: 1035
-        d_star: 0.03973697924242314
-        best_single: 0.03973697924242314
-        pair_excess: -0.022109920360498303
+        d_star: 0.16214716004720064
+        best_single: 0.16214716004720064
+        pair_excess: 0.009775737351133684
         structure: 0.7551877461573652
         kind: 'null'
       - name: cal-ff-null-r37
         seed: 1036
-        d_star: 0.04671676528795343
-        best_single: 0.014122566926221714
-        pair_excess: 0.04671676528795343
+        d_star: 0.1358673968922839
+        best_single: 0.1358673968922839
+        pair_excess: -0.023190944005228586
         structure: 0.8118519728137598
         kind: 'null'
       - name: cal-ff-null-r38
@@ -1027,7 +1065,7 @@ landings:
         seed: 1043
         d_star: 0.19612167445986473
         best_single: 0.19612167445986473
-        pair_excess: 0.0005890569028212944
+        pair_excess: 0.0018659369013807048
         structure: 0.7629754925891628
         kind: 'null'
       - name: cal-ff-null-r45
@@ -1067,9 +1105,9 @@ landings:
         kind: 'null'
       - name: cal-ff-null-r50
         seed: 1049
-        d_star: 0.0
-        best_single: -0.00754267929273178
-        pair_excess: -0.03498019110402617
+        d_star: 0.09710745509663621
+        best_single: 0.09710745509663621
+        pair_excess: -0.03850908635562644
         structure: 0.37604572283665955
         kind: 'null'
       - name: cal-ff-null-r51
@@ -1081,16 +1119,16 @@ landings:
         kind: 'null'
       - name: cal-ff-null-r52
         seed: 1051
-        d_star: 0.18232454000596654
-        best_single: 0.18232454000596654
-        pair_excess: 0.005159569940044628
+        d_star: 0.19634027928921183
+        best_single: 0.19634027928921183
+        pair_excess: 0.043646656413918294
         structure: 0.7875042357082749
         kind: 'null'
       - name: cal-ff-null-r53
         seed: 1052
-        d_star: 0.019864144820602725
-        best_single: 0.019864144820602725
-        pair_excess: 0.018034663233194692
+        d_star: 0.18705578823262747
+        best_single: 0.18705578823262747
+        pair_excess: -0.10105065248213074
         structure: 0.5895944696317936
         kind: 'null'
       - name: cal-ff-null-r54
@@ -1135,3 +1173,143 @@ landings:
         pair_excess: 0.02728253893311483
         structure: 0.7634938472626249
         kind: 'null'
+      - name: cal-ff-gnull-r01
+        seed: 9000
+        d_star: 0.4605507152865004
+        best_single: 0.4605507152865004
+        pair_excess: 0.00999224650175734
+        structure: 2.3791759846690677
+        kind: generator_null
+      - name: cal-ff-gnull-r02
+        seed: 9001
+        d_star: 0.25063782071347396
+        best_single: 0.25063782071347396
+        pair_excess: 0.19699337906275827
+        structure: 2.3841216201179787
+        kind: generator_null
+      - name: cal-ff-gnull-r03
+        seed: 9002
+        d_star: 0.5052946442759795
+        best_single: 0.5052946442759795
+        pair_excess: -0.005409691514055237
+        structure: 2.5507144262629513
+        kind: generator_null
+      - name: cal-ff-gnull-r04
+        seed: 9003
+        d_star: 0.2402979420238639
+        best_single: 0.2402979420238639
+        pair_excess: 0.18079638711234702
+        structure: 2.263700107369175
+        kind: generator_null
+      - name: cal-ff-gnull-r05
+        seed: 9004
+        d_star: 0.24552658314368292
+        best_single: 0.24552658314368292
+        pair_excess: 0.024466874010968365
+        structure: 2.1894402607156143
+        kind: generator_null
+      - name: cal-ff-gnull-r06
+        seed: 9005
+        d_star: 0.4461655423165021
+        best_single: 0.4461655423165021
+        pair_excess: 0.03192183475338839
+        structure: 2.4929519630542982
+        kind: generator_null
+      - name: cal-ff-gnull-r07
+        seed: 9006
+        d_star: 0.5389723831271744
+        best_single: 0.5389723831271744
+        pair_excess: 0.007701288946831308
+        structure: 2.65635125835107
+        kind: generator_null
+      - name: cal-ff-gnull-r08
+        seed: 9007
+        d_star: 0.15560168215074444
+        best_single: 0.15560168215074444
+        pair_excess: 0.14120310155637983
+        structure: 2.7735190395610525
+        kind: generator_null
+      - name: cal-ff-gnull-r09
+        seed: 9008
+        d_star: 0.17538447493967702
+        best_single: 0.06549195659130735
+        pair_excess: 0.17538447493967702
+        structure: 1.9963090405453752
+        kind: generator_null
+      - name: cal-ff-gnull-r10
+        seed: 9009
+        d_star: 0.008546309843659894
+        best_single: 0.008546309843659894
+        pair_excess: -0.021869471830355036
+        structure: 2.020502015171749
+        kind: generator_null
+      - name: cal-ff-gnull-r11
+        seed: 9010
+        d_star: 0.21542986557153987
+        best_single: 0.21542986557153987
+        pair_excess: -0.002014795381891643
+        structure: 1.8232427683432024
+        kind: generator_null
+      - name: cal-ff-gnull-r12
+        seed: 9011
+        d_star: 0.08462892155156476
+        best_single: -0.009372922601810885
+        pair_excess: 0.08462892155156476
+        structure: 2.15487761028773
+        kind: generator_null
+      - name: cal-ff-gnull-r13
+        seed: 9012
+        d_star: 0.268707134600648
+        best_single: 0.268707134600648
+        pair_excess: -0.07256548322847334
+        structure: 2.2729412813962115
+        kind: generator_null
+      - name: cal-ff-gnull-r14
+        seed: 9013
+        d_star: 0.11648775047004467
+        best_single: 0.11648775047004467
+        pair_excess: 0.01421446446352903
+        structure: 2.4678142012602784
+        kind: generator_null
+      - name: cal-ff-gnull-r15
+        seed: 9014
+        d_star: 0.0642534471280638
+        best_single: 0.0642534471280638
+        pair_excess: -0.011270256289375724
+        structure: 1.8329027018483253
+        kind: generator_null
+      - name: cal-ff-gnull-r16
+        seed: 9015
+        d_star: 0.414789627060545
+        best_single: 0.414789627060545
+        pair_excess: -0.0020217694856583535
+        structure: 2.2899127226790315
+        kind: generator_null
+      - name: cal-ff-gnull-r17
+        seed: 9016
+        d_star: 0.26126937181642107
+        best_single: 0.26126937181642107
+        pair_excess: 0.015260700446724229
+        structure: 2.530548123331448
+        kind: generator_null
+      - name: cal-ff-gnull-r18
+        seed: 9017
+        d_star: 0.2064841817422508
+        best_single: 0.2064841817422508
+        pair_excess: 0.045989224842736265
+        structure: 2.0924491834527563
+        kind: generator_null
+      - name: cal-ff-gnull-r19
+        seed: 9018
+        d_star: 0.4994609902148369
+        best_single: 0.4994609902148369
+        pair_excess: 0.029520325958705684
+        structure: 2.8693882179664567
+        kind: generator_null
+      - name: cal-ff-gnull-r20
+        seed: 9019
+        d_star: 0.5104154042946311
+        best_single: 0.5104154042946311
+        pair_excess: -0.2042943019857837
+        structure: 2.8468061771570152
+        kind: generator_null
