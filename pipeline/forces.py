@@ -206,6 +206,59 @@ def sum_plates(plates: ForcePlates, /, *, cop_threshold_n: float = COP_THRESHOLD
                       free_moment_nm=free, corners_m=None)
 
 
+# How long after the summed touchdown each plate's own landing is read [s]: the diagnosis's span,
+# which holds the landing's peaks (heel-first impact and drop-jump loading alike)
+PLATE_LANDING_WINDOW_S = 0.2
+# How long before the summed touchdown a plate's own first contact is looked for [s]: the summed
+# force crosses the threshold no later than the first foot's plate does, noise aside
+PLATE_LOOKBACK_S = 0.01
+
+
+def plate_landings(plates: ForcePlates, /, *, touchdown_index: int, threshold_n: float = CONTACT_THRESHOLD_N,
+                   window_s: float = PLATE_LANDING_WINDOW_S) -> list[dict]:
+    """Each plate's own landing, for feet landing on plates of their own (the 2-D model lumps them
+    into one foot and one GRF): [{plate, touchdown_offset_s (its first sample above
+    ``threshold_n`` minus the summed touchdown's time), peak_vertical_n and time_of_peak_s (its
+    largest vertical force within ``window_s`` after the summed touchdown, and when, after it),
+    share_at_summed_peak (its part of the summed vertical force at the summed force's peak)}], in
+    the file's plate order; a plate never above the threshold in the window is left out."""
+    time_s = np.asarray(plates.time_s, float)
+    t0 = time_s[touchdown_index]
+    start = int(np.searchsorted(time_s, t0 - PLATE_LOOKBACK_S))
+    stop = int(np.searchsorted(time_s, t0 + window_s, side="right"))
+    vertical = {plate.name: np.nan_to_num(np.asarray(plate.force_n, float)[start:stop, plates.vertical_axis])
+                for plate in plates.plates}
+    total = np.sum(list(vertical.values()), axis=0)
+    after = time_s[start:stop] >= t0
+    summed_peak = int(np.argmax(np.where(after, total, -np.inf)))
+    out = []
+    for name, force in vertical.items():
+        above = np.flatnonzero(force > threshold_n)
+        if above.size == 0:
+            continue
+        peak = int(np.argmax(np.where(after, force, -np.inf)))
+        out.append({"plate": name, "touchdown_offset_s": float(time_s[start + above[0]] - t0),
+                    "peak_vertical_n": float(force[peak]), "time_of_peak_s": float(time_s[start + peak] - t0),
+                    "share_at_summed_peak": float(force[summed_peak] / total[summed_peak])
+                    if total[summed_peak] > 0 else float("nan")})
+    return out
+
+
+def plate_asymmetry(landings: list, /) -> dict:
+    """What :func:`plate_landings` says of the feet, as landings.csv columns: how many plates took
+    load, their touchdowns' and peaks' spreads [ms], the plate with the largest share of the
+    summed peak and that share [-]; NaN (and "") where fewer than two plates took load."""
+    if len(landings) < 2:
+        return {"plates_loaded": len(landings), "plate_touchdown_spread_ms": float("nan"),
+                "plate_peak_time_spread_ms": float("nan"), "largest_plate": "", "largest_plate_share": float("nan")}
+    touchdowns = [p["touchdown_offset_s"] for p in landings]
+    peaks = [p["time_of_peak_s"] for p in landings]
+    largest = max(landings, key=lambda p: p["share_at_summed_peak"])
+    return {"plates_loaded": len(landings), "plate_touchdown_spread_ms": 1e3 * (max(touchdowns) - min(touchdowns)),
+            "plate_peak_time_spread_ms": 1e3 * (max(peaks) - min(peaks)), "largest_plate": largest["plate"],
+            "largest_plate_share": largest["share_at_summed_peak"]}
+
+
 @dataclass(frozen=True)
 class ContactEvents:
     """Landing contact in the file's clock: indices into the force time vector,

@@ -244,3 +244,49 @@ def test_summary_of_a_triangular_impact():
     assert table.time_s.iloc[events.touchdown_index] == 0.0
     np.testing.assert_allclose(table.vertical_bw, force / weight)
     np.testing.assert_allclose(table.horizontal_bw, -0.5 * force / weight)
+
+
+def _foot(name, time_s, *, touchdown_s, peak_n, rise_s):
+    """One foot's plate: nothing, then a half-sine landing of ``peak_n`` [N] peaking ``rise_s`` after
+    its own touchdown, settling on its share of the weight."""
+    t = time_s - touchdown_s
+    force = np.where((t >= 0) & (t <= 2 * rise_s), peak_n * np.sin(np.pi * t / (2 * rise_s)), 0.0)
+    force = np.where(t > 2 * rise_s, 0.0, force) + np.where(t > 0, 0.3 * peak_n * (1 - np.exp(-t / 0.05)), 0.0)
+    n = time_s.size
+    return ForcePlate(name, np.column_stack([0 * force, 0 * force, force]), np.zeros((n, 3)),
+                      np.full((n, 3), np.nan), np.zeros(n), None)
+
+
+def test_each_feet_plate_gives_its_own_touchdown_peak_and_share():
+    """Two feet 5 ms apart, 1200 and 700 N: each plate's touchdown, peak and share of the summed
+    peak come back to within a sample (0.5 ms at 2000 Hz) and the shares add to one."""
+    from pipeline.forces import plate_asymmetry, plate_landings
+
+    time_s = np.arange(0.0, 1.0, 0.0005)
+    right = _foot("R", time_s, touchdown_s=0.305, peak_n=1200.0, rise_s=0.040)
+    left = _foot("L", time_s, touchdown_s=0.300, peak_n=700.0, rise_s=0.055)
+    empty = ForcePlate("3", np.zeros((time_s.size, 3)), np.zeros((time_s.size, 3)),
+                       np.full((time_s.size, 3), np.nan), np.zeros(time_s.size), None)
+    plates = ForcePlates(time_s, (right, left, empty), vertical_axis=2)
+    total = right.force_n[:, 2] + left.force_n[:, 2]
+    touchdown = int(np.argmax(total > 20.0))
+    landings = plate_landings(plates, touchdown_index=touchdown, threshold_n=20.0)
+    assert [p["plate"] for p in landings] == ["R", "L"]          # the unloaded plate is left out
+    by = {p["plate"]: p for p in landings}
+    t0 = time_s[touchdown]
+    # the first foot's plate crosses the threshold when the sum does; a half-sine crosses 20 N
+    # after about (2/pi)(20/peak) of its rise: about 1 ms here, a sample either way
+    assert by["L"]["touchdown_offset_s"] == 0.0 and t0 == pytest.approx(0.301, abs=6e-4)
+    assert by["R"]["touchdown_offset_s"] - by["L"]["touchdown_offset_s"] == pytest.approx(0.005, abs=1e-3)
+    for plate, (td, rise, peak) in {"R": (0.305, 0.040, 1200.0), "L": (0.300, 0.055, 700.0)}.items():
+        # the settling term adds 0.3 peak (1 - e^(-t/50 ms)) and moves the peak a little later
+        settle = 0.3 * peak * (1 - np.exp(-rise / 0.05))
+        assert by[plate]["peak_vertical_n"] == pytest.approx(peak + settle, rel=0.02)
+        assert by[plate]["time_of_peak_s"] == pytest.approx(td + rise - t0, abs=0.006)
+    assert by["R"]["share_at_summed_peak"] + by["L"]["share_at_summed_peak"] == pytest.approx(1.0)
+    summary = plate_asymmetry(landings)
+    assert summary["plates_loaded"] == 2 and summary["largest_plate"] == "R"
+    assert summary["plate_touchdown_spread_ms"] == pytest.approx(5.0, abs=1.0)
+    assert summary["largest_plate_share"] > 0.55
+    one = plate_asymmetry(landings[:1])
+    assert one["plates_loaded"] == 1 and np.isnan(one["largest_plate_share"]) and one["largest_plate"] == ""

@@ -81,6 +81,17 @@ def test_opencap_landing_is_processed(workflow_run):
     mass = yaml.safe_load((work / "processed" / "opencap-s5" / "body_mass.json").read_text())
     assert 45 < mass["body_mass_kg"] < 120 and mass["source"] == "force"
     assert (work / "processed" / "opencap-s5" / "landing.png").stat().st_size > 10_000
+    import numpy as np
+
+    # each foot on a plate of its own (R, L; the third plate unloaded): the right plate's share of
+    # the summed peak, read straight from the export's columns, is what landings.csv reports
+    for _, row in table.iterrows():
+        raw = pd.read_csv(REPO / "raw" / "opencap-s5" / f"{row['trial']}_forces.mot", sep="\t", skiprows=5)
+        raw.columns = [c.strip() for c in raw.columns]
+        right, left = raw["R_ground_force_vy"].to_numpy(), raw["L_ground_force_vy"].to_numpy()
+        near = np.abs(raw["time"].to_numpy() - (row["touchdown_s"] + 1e-3 * row["time_to_peak_ms"])) < 1e-4
+        assert row["plates_loaded"] == 2 and row["largest_plate"] == "R"
+        assert row["largest_plate_share"] == pytest.approx(float(right[near][0] / (right + left)[near][0]), abs=1e-6)
 
 
 def test_opencap_lands_forefoot_first_from_a_free_fall(workflow_run):

@@ -39,7 +39,7 @@ def corrected_plates(table_path, meta_path, *, cop_threshold_n, require_unloaded
 
 
 def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded, max_unloaded_n=50.0):
-    """Sum of a trial's plates with the baseline removed, a baseline report and the meta."""
+    """Sum of a trial's plates with the baseline removed, a baseline report, the meta and the plates."""
     plates, baseline, meta = corrected_plates(table_path, meta_path, cop_threshold_n=cop_threshold_n,
                                               require_unloaded=require_unloaded, max_unloaded_n=max_unloaded_n)
     try:
@@ -51,7 +51,7 @@ def _summed_plate(table_path, meta_path, *, cop_threshold_n, require_unloaded, m
         t0, t1 = baseline["window_s"]
         unloaded = (plates.time_s >= t0) & (plates.time_s <= t1)
         baseline["noise_sd_n"] = float(np.std(_vertical(total, plates.vertical_axis)[unloaded], ddof=1))
-    return plates.time_s, total, plates.vertical_axis, baseline, meta
+    return plates.time_s, total, plates.vertical_axis, baseline, meta, plates
 
 
 def _vertical(total, vertical_axis):
@@ -103,8 +103,8 @@ def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
 
 def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_flight_s, find_touchdown=True,
                    out, events):
-    time_s, total, axis, baseline, info = _summed_plate(table, meta, cop_threshold_n=cop_threshold_n,
-                                                        require_unloaded=find_touchdown)
+    time_s, total, axis, baseline, info, plates = _summed_plate(table, meta, cop_threshold_n=cop_threshold_n,
+                                                                require_unloaded=find_touchdown)
     vertical = _vertical(total, axis)
     source = info["provenance"]["path"]
     if baseline["window_s"] is not None:
@@ -132,6 +132,10 @@ def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_fli
         "baseline": baseline,
         "contact_threshold_n": contact_threshold_n, "cop_threshold_n": cop_threshold_n, **contact,
     }
+    if find_touchdown:
+        # each plate's own landing: with a foot on each plate, what the lumped model cannot show
+        summary["plate_landings"] = plate_forces.plate_landings(plates, touchdown_index=contact["touchdown_index"],
+                                                                threshold_n=contact_threshold_n)
     files.write_csv(out, frame)
     files.write_json(events, summary)
 

@@ -58,7 +58,9 @@ def landing_summary(*, trials, body_mass, forces, events, landing, table, grf, f
                # False: the force rate cannot resolve the impact, so its peak, timing and loading rate
                # above are unreliable (events.json rate_check says by how much)
                "impact_resolved": bool(event.get("rate_check", {}).get("resolves_impact", True)),
-               "warnings": unusual or ""}
+               "warnings": unusual or "",
+               # the feet on plates of their own (events.json plate_landings; absent before it existed)
+               **plate_forces.plate_asymmetry(event.get("plate_landings", []))}
         result = files.read_json(kinematics[trial]) if trial in kinematics else None
         # horizontal force signed along the subject's forward direction when the kinematics found it
         forward = result["sagittal_frame"]["forward_lab"] if result else None

@@ -151,6 +151,21 @@ def unusual_peak_notes(landings) -> list:
             if isinstance(text, str) and text]
 
 
+def plate_notes(landings) -> list:
+    """'<trial>: ...' for each landing whose load two or more plates took (landings.csv's plate
+    columns; absent in tables written before them): each foot on a plate of its own, which the
+    lumped 2-D model cannot show."""
+    if landings is None or "plates_loaded" not in landings:
+        return []
+    out = []
+    for _, row in landings.iterrows():
+        if row["plates_loaded"] >= 2:
+            out.append(f"{row['trial']}: {int(row['plates_loaded'])} plates, touchdowns "
+                       f"{row['plate_touchdown_spread_ms']:.1f} ms apart, peaks {row['plate_peak_time_spread_ms']:.1f} ms "
+                       f"apart, plate {row['largest_plate']} {100 * row['largest_plate_share']:.0f} % of the summed peak")
+    return out
+
+
 def add(doc, subject: SubjectData, run) -> list:
     absent = []
     doc.section(6, TITLE)
@@ -162,6 +177,10 @@ def add(doc, subject: SubjectData, run) -> list:
     notes = unusual_peak_notes(subject.landings)
     if notes:
         doc.notice("unusual landing peaks, kept: " + "; ".join(notes), label="Unusual")
+    plates = plate_notes(subject.landings)
+    if plates:
+        doc.notice("the feet landed on plates of their own; the model lumps both legs into one foot and one GRF "
+                   "(its fit is to the plates' sum): " + "; ".join(plates), label="Two feet")
     fit = subject.fit
     weight = fit.body_weight_n() if fit is not None else None
     has_models = fit is not None and weight and any(k[1] == "wobbling" for k in fit.simulations)
