@@ -23,10 +23,22 @@ from model.packed import PackedModel, pack
 from model.parameters import ModelParameters, parse_parameters
 from model.results_table import build_table, frame_point, summarize
 
-# Tightening both tenfold changes the seed's peak GRF, peak torques and joint
-# forces by < 0.02 % and angles by < 0.002 deg (benchmarks/README.md).
+# The accuracy criterion is the tolerance-tenfold test: tightening both tolerances
+# tenfold moves the peak GRF by < 0.1 %. benchmarks/step_control.py on the seed's
+# three variants and every library extension: at atol 3e-5 the peak moves by at most
+# 0.004 % and no output column by more than 0.26 % of its own peak (the heel's small
+# friction force; 0.24 % at the former atol 1e-7), in 127-236 steps where atol 1e-7
+# took 179-299 (plate dynamics: 736 either way, its resonance sets the step). The
+# error against a reference at rtol 1e-10, atol 1e-12 is the same size, and the
+# independent formulation (tests/test_independent_formulation.py) agrees within
+# 0.26 % of each GRF peak (0.12 % at 1e-7; the test allows 0.5 %). atol 1e-4 would
+# take 7 % fewer steps again but puts the horizontal GRF 0.79 % off that formulation.
+# Truths a generator makes (pipeline/synthetic, the benchmark's cases) keep
+# TRUTH_TOLERANCES, the former defaults, so that the model measuring them is never
+# the more accurate.
 DEFAULT_RTOL = 1e-5
-DEFAULT_ATOL = 1e-7
+DEFAULT_ATOL = 3e-5
+TRUTH_TOLERANCES = {"rtol": 1e-5, "atol": 1e-7}
 # sets per chunk of a batch: the first chunk starts integrating after this many packs (about 0.3 ms
 # each), and a chunk's own cost (stacking, the kernel call: about 0.1 ms) is under 1 % of its sets'
 # integration (about 2.5 ms each)

@@ -130,8 +130,10 @@ def _sag_setup(angle_deg, k1, k3=0.0, attachments=None, rest_in_bone_m=(0.0, 0.0
         shank[direction] = {"k1_n_per_m": k1, "k3_n_per_m3": k3, "c_n_s_per_m": damping}
     shank["attachments_along_m"] = attachments
     locked = ("foot_x_m", "foot_y_m", "angle_foot_rad", "angle_shank_rad", "angle_thigh_rad", "angle_trunk_rad")
+    # the equilibria below are asserted to 1e-9 m and rad: the integrator's absolute tolerance
+    # (the model's default 3e-5 is set for landings) well below that
     result = simulate(parse_parameters(mapping), duration_s=1.0, output_rate_hz=100.0,
-                      locked_coordinates=locked)
+                      locked_coordinates=locked, rtol=1e-8, atol=1e-11)
     return result, mass
 
 

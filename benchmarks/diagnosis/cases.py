@@ -49,6 +49,7 @@ import numpy as np
 from scipy.signal import butter, lfilter, lfilter_zi
 
 from model import parse_parameters, simulate
+from model.simulation import TRUTH_TOLERANCES
 from model.files import read_parameter_file
 from model.library import ENTRIES
 
@@ -230,7 +231,8 @@ EFFECT_SPAN_S = 0.200     # the diagnosis span
 
 def _effect(without, truth_params, initial, table) -> dict:
     """The effect's size in the GRF (module docstring) [BW]: ``table`` is the truth's simulation."""
-    other = simulate(without.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ).table
+    other = simulate(without.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ,
+                     **TRUTH_TOLERANCES).table
     body_weight = truth_params.body_weight_n
     time = table["time_from_touchdown_s"].to_numpy()
     inside = time <= EFFECT_SPAN_S + 1e-9
@@ -273,7 +275,8 @@ def build_case(spec: dict, /, *, trials: int = 3) -> Case:
     out, flight = [], []
     for k in range(trials):
         initial = _startable_touchdown(rng, touchdown, truth_params, model, nuisance["angle_bias_deg"])
-        result = simulate(truth_params.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ)
+        result = simulate(truth_params.with_initial(initial), duration_s=RECORD_S, output_rate_hz=FINE_RATE_HZ,
+                          **TRUTH_TOLERANCES)
         table = result.table
         time, grf, contact_offset_s = _record(table["time_from_touchdown_s"].to_numpy(), table["grf_y_n"].to_numpy(),
                                               rng=rng, cutoff_hz=nuisance["amplifier_cutoff_hz"],

@@ -19,6 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from model import parse_parameters, simulate
+from model.simulation import TRUTH_TOLERANCES
 from pipeline.errors import InputError
 from pipeline.synthetic.geometry import RestGeometry, simulated_markers
 from pipeline.synthetic.lab import SagittalTrial, append_quiet_standing
@@ -47,7 +48,8 @@ class SimulatedTrial:
 
 
 def _simulate(params, duration_s, locked=()):
-    result = simulate(params, duration_s=duration_s, output_rate_hz=FINE_HZ, locked_coordinates=locked)
+    result = simulate(params, duration_s=duration_s, output_rate_hz=FINE_HZ, locked_coordinates=locked,
+                      **TRUTH_TOLERANCES)
     if not result.ok:
         raise InputError(None, "truth", "a simulation without flags", "; ".join(result.flags))
     return result
