@@ -142,3 +142,28 @@ def test_a_forefoot_subject_takes_the_same_draws_as_the_heel_first_one(spec):
     assert fore["landings"]["touchdown"]["angular_velocities_deg_per_s"]["foot"] == 300.0
     with pytest.raises(ValueError, match="heel or forefoot"):
         subject_spec({**spec, "landing": "toe"}, template)
+
+
+@pytest.mark.parametrize("name", ["dev-ff-gnull-r07", "dev-ff-gnull-r08"])
+def test_a_forefoot_landing_stays_on_the_plate(name, tmp_path):
+    """The plate sits under the whole foot of a forefoot landing, first contact to heel: on the
+    bridge plate (0.61 m along the runway) these two subjects' heels came down off it when the
+    plate was placed for a heel-first landing, and the force stage refused them."""
+    from benchmarks.diagnosis.generated import FOREFOOT_PLATE_CENTRE_AHEAD_M, TEMPLATE
+    from pipeline.adapters import ingest
+    from pipeline.adapters.lab_files import write_subject
+    from pipeline.adapters.subject import validate
+    from pipeline.synthetic.cli import base_of, load_spec
+    from pipeline.synthetic.subject import build_subject
+
+    template = load_spec(TEMPLATE)
+    synthetic, varied = subject_spec(all_cases(subset="forefoot", ranges=("development",))[name], template)
+    assert varied["plate"] == "bridge" and synthetic["lab"]["plate"]["centre_ahead_m"] == FOREFOOT_PLATE_CENTRE_AHEAD_M
+    subject = build_subject(validate(synthetic, schema_name="synthetic-spec", file=TEMPLATE),
+                            base=base_of(template, spec_path=TEMPLATE))
+    folder = tmp_path / "raw" / subject.name
+    write_subject(folder, subject, answer_path=tmp_path / "answer.yaml")
+    for trial in ("drop01", "drop02", "drop03"):
+        out, meta = tmp_path / f"{trial}.csv", tmp_path / f"{trial}.json"
+        ingest.ingest_forces(subject=folder / "subject.yaml", trial=trial, out=out, meta=meta, cop_threshold_n=20.0)
+        assert out.exists() and meta.exists()

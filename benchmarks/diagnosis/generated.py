@@ -46,6 +46,11 @@ FORWARD_M_PER_S = (0.05, 0.15)      # mean forward speed at touchdown, uniform (
                                     # simulated subject rocks back on its heels, toe 7 cm up)
 HEEL_PAD_FACTOR = 1.25              # heel.normal.a log-uniform within x/1.25
 PLATES = ("bertec", "bridge")       # C3D TYPE 2 or TYPE 4
+# The plate centre from the first contact, forward [m]: the heel-first template's 0.1 m puts it
+# under the foot's middle; a forefoot landing's first contact is the metatarsal heads, with the
+# heel about 0.19 m behind them, so the plate goes behind it by as much (at +0.1 m the heel came
+# down up to 8 cm off the bridge plate's 0.61 m length, and two subjects could not be made)
+FOREFOOT_PLATE_CENTRE_AHEAD_M = -0.1
 PLATE_NOISE_FZ_N = 1.0              # pipeline.synthetic.plate.PlateNoise's Fz white noise [N] (answer only)
 
 
@@ -78,6 +83,7 @@ def subject_spec(spec: dict, template: dict) -> tuple[dict, dict]:
         touchdown["angles_deg"] = {**touchdown["angles_deg"], "foot": FOREFOOT_ANGLE_DEG}
         touchdown["angular_velocities_deg_per_s"] = dict(SPIN_DEG_PER_S["forefoot"])
         touchdown["first_contact"] = "metatarsal_heads"
+        out["lab"] = {**out["lab"], "plate": {**out["lab"]["plate"], "centre_ahead_m": FOREFOOT_PLATE_CENTRE_AHEAD_M}}
         out["description"] += " Forefoot first."
     elif landing != "heel":
         raise ValueError(f"landing: expected heel or forefoot, got {landing!r}")
