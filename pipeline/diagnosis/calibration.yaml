@@ -654,18 +654,18 @@ provenance:
     kind: generator_null
 landings:
   forefoot:
-    reduction_threshold: 0.5389723831271744
+    reduction_threshold: 0.5473357438204733
     reduction_thresholds:
-      viscera: 1.5970447556341267
-      heel_pad_bottoming: 0.34456832493675993
-      heel_pad_hysteresis: 0.34456832493675993
-      torque_onset: 0.34456832493675993
-      arm_mass: 0.34456832493675993
-      cubic_coupling: 0.34456832493675993
-      plate_dynamics: 0.5739335784326999
-      stretch_reflex: 0.7771207346317969
-      pair: 0.34456832493675993
-    structure_threshold_percent: 2.8693882179664567
+      viscera: 1.8161575448494836
+      heel_pad_bottoming: 0.35865543273838957
+      heel_pad_hysteresis: 0.35865543273838957
+      torque_onset: 0.35865543273838957
+      arm_mass: 0.35865543273838957
+      cubic_coupling: 0.35865543273838957
+      plate_dynamics: 0.5421979049910746
+      stretch_reflex: 0.9084549273088061
+      pair: 0.35865543273838957
+    structure_threshold_percent: 2.872239686092418
     provenance:
       suite: 'benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (null subjects
         landing forefoot first: model-made with nuisance, cases.py; generator-made,
@@ -693,31 +693,31 @@ landings:
           seeds: 1000-1058
           order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
             0.050 (distribution-free), per statistic'
-          reduction_threshold: 0.4749991302880876
-          structure_threshold_percent: 1.1832796047272425
+          reduction_threshold: 0.4769408104984436
+          structure_threshold_percent: 1.1823968582257052
           reduction_thresholds:
-            viscera: 0.4999230794980934
-            heel_pad_bottoming: 0.34456832493675993
-            heel_pad_hysteresis: 0.34456832493675993
-            torque_onset: 0.34456832493675993
-            arm_mass: 0.34456832493675993
-            cubic_coupling: 0.34456832493675993
-            plate_dynamics: 0.5739335784326999
-            stretch_reflex: 0.34456832493675993
-            pair: 0.34456832493675993
+            viscera: 0.5422237657899768
+            heel_pad_bottoming: 0.35865543273838957
+            heel_pad_hysteresis: 0.35865543273838957
+            torque_onset: 0.35865543273838957
+            arm_mass: 0.35865543273838957
+            cubic_coupling: 0.35865543273838957
+            plate_dynamics: 0.5421979049910746
+            stretch_reflex: 0.35865543273838957
+            pair: 0.35865543273838957
           per_extension:
-            c: 5.719384043189795
+            c: 6.131311694001026
             scale:
-              viscera: 0.08740855234111505
-              heel_pad_bottoming: 0.06024570519041217
-              heel_pad_hysteresis: 0.06024570519041217
-              torque_onset: 0.06024570519041217
-              arm_mass: 0.06024570519041217
-              cubic_coupling: 0.06024570519041217
-              plate_dynamics: 0.10034884422844381
-              stretch_reflex: 0.06024570519041217
-              pair: 0.06024570519041217
-            floor: 0.06024570519041217
+              viscera: 0.08843519834760599
+              heel_pad_bottoming: 0.0584957103207302
+              heel_pad_hysteresis: 0.0584957103207302
+              torque_onset: 0.0584957103207302
+              arm_mass: 0.0584957103207302
+              cubic_coupling: 0.0584957103207302
+              plate_dynamics: 0.08843098052274356
+              stretch_reflex: 0.0584957103207302
+              pair: 0.0584957103207302
+            floor: 0.0584957103207302
             order_statistic: 'the 57-th smallest of 59: exceeded by a new null with
               probability 0.050'
         generator_null:
@@ -727,31 +727,31 @@ landings:
           seeds: 9000-9019
           order_statistic: 'the 20-th smallest of 20: a new null exceeds it with probability
             0.048 (distribution-free), per statistic'
-          reduction_threshold: 0.5389723831271744
-          structure_threshold_percent: 2.8693882179664567
+          reduction_threshold: 0.5473357438204733
+          structure_threshold_percent: 2.872239686092418
           reduction_thresholds:
-            viscera: 1.5970447556341267
-            heel_pad_bottoming: 0.24325574293589458
-            heel_pad_hysteresis: 0.24325574293589458
-            torque_onset: 0.24325574293589458
-            arm_mass: 0.24325574293589458
-            cubic_coupling: 0.24325574293589458
-            plate_dynamics: 0.24325574293589458
-            stretch_reflex: 0.7771207346317969
-            pair: 0.24325574293589458
+            viscera: 1.8161575448494836
+            heel_pad_bottoming: 0.24681563609091586
+            heel_pad_hysteresis: 0.24681563609091586
+            torque_onset: 0.24681563609091586
+            arm_mass: 0.24681563609091586
+            cubic_coupling: 0.24681563609091586
+            plate_dynamics: 0.24681563609091586
+            stretch_reflex: 0.9084549273088061
+            pair: 0.24681563609091586
           per_extension:
-            c: 3.55086765787761
+            c: 4.042293615816633
             scale:
-              viscera: 0.4497618355590016
-              heel_pad_bottoming: 0.06850600089142467
-              heel_pad_hysteresis: 0.06850600089142467
-              torque_onset: 0.06850600089142467
-              arm_mass: 0.06850600089142467
-              cubic_coupling: 0.06850600089142467
-              plate_dynamics: 0.06850600089142467
-              stretch_reflex: 0.21885375899824155
-              pair: 0.06850600089142467
-            floor: 0.06850600089142467
+              viscera: 0.44928887346115737
+              heel_pad_bottoming: 0.06105831479563456
+              heel_pad_hysteresis: 0.06105831479563456
+              torque_onset: 0.06105831479563456
+              arm_mass: 0.06105831479563456
+              cubic_coupling: 0.06105831479563456
+              plate_dynamics: 0.06105831479563456
+              stretch_reflex: 0.22473749154544725
+              pair: 0.06105831479563456
+            floor: 0.06105831479563456
             order_statistic: 'the 20-th smallest of 20: exceeded by a new null with
               probability 0.048'
       decision_uses: reduction_thresholds (per extension; reduction_threshold is the
@@ -762,554 +762,554 @@ landings:
       null_values:
       - name: cal-ff-null-r01
         seed: 1000
-        d_star: 0.29948876559838955
-        best_single: 0.29948876559838955
-        pair_excess: 0.03209174780415569
-        structure: 0.450864781652647
+        d_star: 0.29735159028237745
+        best_single: 0.29735159028237745
+        pair_excess: 0.03429809425571384
+        structure: 0.4506322925862095
         kind: 'null'
       - name: cal-ff-null-r02
         seed: 1001
-        d_star: 0.027274640031899278
-        best_single: 0.027274640031899278
-        pair_excess: 0.0015254695161749376
-        structure: 0.3135209204688412
+        d_star: 0.02704730128074584
+        best_single: 0.02704730128074584
+        pair_excess: -0.0028849166903427426
+        structure: 0.3142155858085059
         kind: 'null'
       - name: cal-ff-null-r03
         seed: 1002
-        d_star: 0.1542954254598924
-        best_single: 0.1542954254598924
-        pair_excess: -0.2503823037182823
-        structure: 0.6185840818603869
+        d_star: 0.15352027976014804
+        best_single: 0.15352027976014804
+        pair_excess: -0.2523600736287057
+        structure: 0.6174967776782058
         kind: 'null'
       - name: cal-ff-null-r04
         seed: 1003
-        d_star: 0.10633327558966599
-        best_single: 0.10633327558966599
-        pair_excess: 0.10438470531197741
-        structure: 0.7326166739056068
+        d_star: 0.11294472733179506
+        best_single: 0.11294472733179506
+        pair_excess: 0.09836436243901858
+        structure: 0.7324832715036889
         kind: 'null'
       - name: cal-ff-null-r05
         seed: 1004
-        d_star: 0.10626195679113315
-        best_single: 0.10626195679113315
-        pair_excess: 0.00815381658058878
-        structure: 0.6921535308481218
+        d_star: 0.10600058207911589
+        best_single: 0.10600058207911589
+        pair_excess: 0.006734320754662182
+        structure: 0.6917034013225917
         kind: 'null'
       - name: cal-ff-null-r06
         seed: 1005
-        d_star: 0.08322685967953258
-        best_single: 0.08322685967953258
-        pair_excess: 0.07975084032637958
-        structure: 0.5682037288618917
+        d_star: 0.08243331539779675
+        best_single: 0.08243331539779675
+        pair_excess: 0.08014093725774873
+        structure: 0.5677061959649453
         kind: 'null'
       - name: cal-ff-null-r07
         seed: 1006
-        d_star: 0.05729175283402621
-        best_single: 0.0031111976835120903
-        pair_excess: 0.05729175283402621
-        structure: 0.6119409940165812
+        d_star: 0.01831292360384329
+        best_single: 0.01831292360384329
+        pair_excess: -0.016805979371984026
+        structure: 0.6118440926249769
         kind: 'null'
       - name: cal-ff-null-r08
         seed: 1007
-        d_star: 0.0672708413991896
-        best_single: 0.0672708413991896
-        pair_excess: 0.04042898549487073
-        structure: 0.6475754613482937
+        d_star: 0.07340077513974053
+        best_single: 0.07340077513974053
+        pair_excess: 0.03927768121496977
+        structure: 0.6482352313295446
         kind: 'null'
       - name: cal-ff-null-r09
         seed: 1008
-        d_star: 0.4994754020964032
-        best_single: 0.4994754020964032
-        pair_excess: 0.031001735257551122
-        structure: 1.541050779768137
+        d_star: 0.5220590923457391
+        best_single: 0.5220590923457391
+        pair_excess: 0.009534264177967877
+        structure: 1.5409653377809938
         kind: 'null'
       - name: cal-ff-null-r10
         seed: 1009
-        d_star: 0.10624218799394514
-        best_single: 0.10624218799394514
-        pair_excess: -0.041603504642062084
-        structure: 0.5001760068947676
+        d_star: 0.10231982563740227
+        best_single: 0.10231982563740227
+        pair_excess: -0.04146234117404224
+        structure: 0.49810858253682166
         kind: 'null'
       - name: cal-ff-null-r11
         seed: 1010
-        d_star: 0.045824592779395656
-        best_single: 0.045824592779395656
-        pair_excess: 0.014852058729069362
-        structure: 0.42357654601275807
+        d_star: 0.044187412116639346
+        best_single: 0.044187412116639346
+        pair_excess: 0.04074815067452098
+        structure: 0.4228984526468236
         kind: 'null'
       - name: cal-ff-null-r12
         seed: 1011
-        d_star: 0.1193273571060316
-        best_single: 0.1193273571060316
-        pair_excess: -0.04722490602456897
-        structure: 0.792970434835758
+        d_star: 0.11596405698472156
+        best_single: 0.11596405698472156
+        pair_excess: -0.046086039005324375
+        structure: 0.7916866607719912
         kind: 'null'
       - name: cal-ff-null-r13
         seed: 1012
-        d_star: 0.048138037884540075
-        best_single: 0.048138037884540075
-        pair_excess: 0.0002414784022830574
-        structure: 0.5250379584711422
+        d_star: 0.04817223048444286
+        best_single: 0.04817223048444286
+        pair_excess: 0.0014848236426098227
+        structure: 0.5251977327060711
         kind: 'null'
       - name: cal-ff-null-r14
         seed: 1013
-        d_star: 0.021065848393347353
-        best_single: 0.01926210492305247
-        pair_excess: 0.021065848393347353
-        structure: 0.5293580064099357
+        d_star: 0.03015357390342388
+        best_single: 0.03015357390342388
+        pair_excess: 0.010786201320114763
+        structure: 0.5294844642829797
         kind: 'null'
       - name: cal-ff-null-r15
         seed: 1014
-        d_star: 0.41675494140347924
-        best_single: 0.41675494140347924
-        pair_excess: 0.019805676610583633
-        structure: 1.0590213278331801
+        d_star: 0.4191636422351417
+        best_single: 0.4191636422351417
+        pair_excess: 0.020537166378062355
+        structure: 1.0602994605839753
         kind: 'null'
       - name: cal-ff-null-r16
         seed: 1015
-        d_star: 0.28393568714725803
-        best_single: 0.28393568714725803
-        pair_excess: 0.13284250196986913
-        structure: 0.7041074419108071
+        d_star: 0.283515012454044
+        best_single: 0.283515012454044
+        pair_excess: 0.13244420017448977
+        structure: 0.7037294352763164
         kind: 'null'
       - name: cal-ff-null-r17
         seed: 1016
-        d_star: 0.01926242791849253
-        best_single: 0.01926242791849253
+        d_star: 0.021395760492916138
+        best_single: 0.021395760492916138
         pair_excess: 0.0
-        structure: 0.5723835383356851
+        structure: 0.5718956461277138
         kind: 'null'
       - name: cal-ff-null-r18
         seed: 1017
-        d_star: 0.02319766126987355
-        best_single: 0.02319766126987355
-        pair_excess: -0.025932930771966567
-        structure: 0.6032809319713943
+        d_star: 0.023572688750464588
+        best_single: 0.023572688750464588
+        pair_excess: -0.027001217503828556
+        structure: 0.60283229417101
         kind: 'null'
       - name: cal-ff-null-r19
         seed: 1018
-        d_star: 0.19372894684160968
-        best_single: 0.19372894684160968
-        pair_excess: 0.09498895979794553
-        structure: 0.3799741251308761
+        d_star: 0.18982086370154394
+        best_single: 0.18982086370154394
+        pair_excess: 0.10289922326377088
+        structure: 0.3805266003724234
         kind: 'null'
       - name: cal-ff-null-r20
         seed: 1019
-        d_star: 0.10185952923402475
-        best_single: 0.10185952923402475
-        pair_excess: 0.013476123661123385
-        structure: 0.7453126924818899
+        d_star: 0.1021426629316019
+        best_single: 0.1021426629316019
+        pair_excess: 0.012088256531955
+        structure: 0.7452023697635679
         kind: 'null'
       - name: cal-ff-null-r21
         seed: 1020
-        d_star: 0.00506998602198705
-        best_single: 0.00506998602198705
-        pair_excess: -0.009490339842327722
-        structure: 0.9144954957060493
+        d_star: 0.0
+        best_single: -0.0034925141726067643
+        pair_excess: 0.0
+        structure: 0.9146864840383544
         kind: 'null'
       - name: cal-ff-null-r22
         seed: 1021
-        d_star: 0.4749991302880876
-        best_single: 0.4749991302880876
-        pair_excess: 0.059711040626258205
-        structure: 0.9544937744382942
+        d_star: 0.4769408104984436
+        best_single: 0.4769408104984436
+        pair_excess: 0.053936789619018155
+        structure: 0.9575192624271289
         kind: 'null'
       - name: cal-ff-null-r23
         seed: 1022
-        d_star: 0.062765074363334
-        best_single: 0.062765074363334
-        pair_excess: 0.01963910881793751
-        structure: 0.8624786701852654
+        d_star: 0.06431583015968756
+        best_single: 0.06431583015968756
+        pair_excess: 0.020639376201678328
+        structure: 0.8644850242419914
         kind: 'null'
       - name: cal-ff-null-r24
         seed: 1023
-        d_star: 0.1547870359250263
-        best_single: 0.1547870359250263
-        pair_excess: 0.04128425099993871
-        structure: 0.4532849273440888
+        d_star: 0.15405114016082688
+        best_single: 0.15405114016082688
+        pair_excess: 0.04187028807380333
+        structure: 0.45321570626175867
         kind: 'null'
       - name: cal-ff-null-r25
         seed: 1024
-        d_star: 0.05634882344500736
-        best_single: 0.05634882344500736
-        pair_excess: -0.04619705916803596
-        structure: 0.164169841774743
+        d_star: 0.05400504615591495
+        best_single: 0.05400504615591495
+        pair_excess: -0.04754276613979547
+        structure: 0.16374193488471467
         kind: 'null'
       - name: cal-ff-null-r26
         seed: 1025
-        d_star: 0.19591483130376075
-        best_single: 0.19591483130376075
+        d_star: 0.195799050652828
+        best_single: 0.195799050652828
         pair_excess: 0.0
-        structure: 0.44351729974539283
+        structure: 0.444546410246933
         kind: 'null'
       - name: cal-ff-null-r27
         seed: 1026
-        d_star: 0.14566094739758995
-        best_single: 0.14566094739758995
-        pair_excess: -0.030417670508120165
-        structure: 0.3030134021389507
+        d_star: 0.14369015957922593
+        best_single: 0.14369015957922593
+        pair_excess: -0.022335038217727754
+        structure: 0.3026485063307195
         kind: 'null'
       - name: cal-ff-null-r28
         seed: 1027
-        d_star: 0.34456832493675993
-        best_single: 0.34456832493675993
-        pair_excess: 0.006072986830318761
-        structure: 0.7795165849479189
+        d_star: 0.34211231510965656
+        best_single: 0.34211231510965656
+        pair_excess: 0.005116257767361576
+        structure: 0.7786151547459306
         kind: 'null'
       - name: cal-ff-null-r29
         seed: 1028
-        d_star: 0.07711375939268461
-        best_single: 0.07711375939268461
-        pair_excess: -0.32071425082227545
-        structure: 0.3158500100506881
+        d_star: 0.07717556033963202
+        best_single: 0.07717556033963202
+        pair_excess: -0.3188599796374445
+        structure: 0.3160061182342946
         kind: 'null'
       - name: cal-ff-null-r30
         seed: 1029
-        d_star: 0.41986526293840387
-        best_single: 0.41986526293840387
-        pair_excess: -0.02462535671061883
-        structure: 1.4088049819209778
+        d_star: 0.42033096535312797
+        best_single: 0.42033096535312797
+        pair_excess: -0.026350269678500737
+        structure: 1.4092021779495665
         kind: 'null'
       - name: cal-ff-null-r31
         seed: 1030
-        d_star: 0.023904134977990155
-        best_single: 0.023904134977990155
-        pair_excess: -0.00417578124920337
-        structure: 0.39032922132803416
+        d_star: 0.0231726405654189
+        best_single: 0.0231726405654189
+        pair_excess: -0.001569037606103163
+        structure: 0.3900832118071372
         kind: 'null'
       - name: cal-ff-null-r32
         seed: 1031
-        d_star: 0.26438175623750104
-        best_single: 0.26438175623750104
-        pair_excess: 0.14271925575714062
-        structure: 0.7378644847101384
+        d_star: 0.2641227193524015
+        best_single: 0.2641227193524015
+        pair_excess: 0.1426305378094821
+        structure: 0.7375941536792888
         kind: 'null'
       - name: cal-ff-null-r33
         seed: 1032
-        d_star: 0.091291614176358
-        best_single: 0.091291614176358
-        pair_excess: -0.011137977764717921
-        structure: 0.8539882151953606
+        d_star: 0.09172968881829358
+        best_single: 0.09172968881829358
+        pair_excess: -0.009498964686445732
+        structure: 0.8536694793860031
         kind: 'null'
       - name: cal-ff-null-r34
         seed: 1033
-        d_star: 0.1357997162096939
-        best_single: 0.1357997162096939
-        pair_excess: -0.06243031255383025
-        structure: 0.933135064004702
+        d_star: 0.13514545305737824
+        best_single: 0.13514545305737824
+        pair_excess: -0.06044034698241141
+        structure: 0.9331507369288492
         kind: 'null'
       - name: cal-ff-null-r35
         seed: 1034
-        d_star: 0.11913563108110192
-        best_single: 0.11913563108110192
-        pair_excess: -0.04222879446628702
-        structure: 0.7464936752377371
+        d_star: 0.1190635849012397
+        best_single: 0.1190635849012397
+        pair_excess: -0.04223608262252254
+        structure: 0.7471694556329265
         kind: 'null'
       - name: cal-ff-null-r36
         seed: 1035
-        d_star: 0.16214716004720064
-        best_single: 0.16214716004720064
-        pair_excess: 0.009775737351133684
-        structure: 0.7551877461573652
+        d_star: 0.16252545057606038
+        best_single: 0.16252545057606038
+        pair_excess: 0.009190116246475255
+        structure: 0.7553723256899597
         kind: 'null'
       - name: cal-ff-null-r37
         seed: 1036
-        d_star: 0.1358673968922839
-        best_single: 0.1358673968922839
-        pair_excess: -0.023190944005228586
-        structure: 0.8118519728137598
+        d_star: 0.1366468862888609
+        best_single: 0.1366468862888609
+        pair_excess: -0.017221964860040573
+        structure: 0.8117426504375564
         kind: 'null'
       - name: cal-ff-null-r38
         seed: 1037
-        d_star: 0.030364038772609847
-        best_single: 0.030364038772609847
-        pair_excess: -0.0005140566287873405
-        structure: 0.5032592853361988
+        d_star: 0.030938894264678996
+        best_single: 0.030938894264678996
+        pair_excess: 0.001025880476056562
+        structure: 0.5038360826382596
         kind: 'null'
       - name: cal-ff-null-r39
         seed: 1038
-        d_star: 0.1597239419724057
-        best_single: 0.1597239419724057
-        pair_excess: 0.08788877643818582
-        structure: 0.46234603654881495
+        d_star: 0.15654845786005822
+        best_single: 0.15654845786005822
+        pair_excess: 0.09020627969951656
+        structure: 0.46280725745183493
         kind: 'null'
       - name: cal-ff-null-r40
         seed: 1039
-        d_star: 0.1389654976946213
-        best_single: 0.09328961820934145
-        pair_excess: 0.1389654976946213
-        structure: 0.4001856971244231
+        d_star: 0.14624182198143443
+        best_single: 0.08919353845465994
+        pair_excess: 0.14624182198143443
+        structure: 0.3998637677280968
         kind: 'null'
       - name: cal-ff-null-r41
         seed: 1040
-        d_star: 0.23461908323124447
-        best_single: 0.23461908323124447
-        pair_excess: -0.13106065549490908
-        structure: 0.9165442581819501
+        d_star: 0.23515535857394787
+        best_single: 0.23515535857394787
+        pair_excess: -0.13299218501964727
+        structure: 0.9172750015989226
         kind: 'null'
       - name: cal-ff-null-r42
         seed: 1041
-        d_star: 0.44601635994092215
-        best_single: 0.44601635994092215
-        pair_excess: 0.09529379157268925
-        structure: 0.6443964112634806
+        d_star: 0.4384017848107681
+        best_single: 0.4384017848107681
+        pair_excess: 0.09716169053255597
+        structure: 0.6361803976784376
         kind: 'null'
       - name: cal-ff-null-r43
         seed: 1042
-        d_star: 0.1481239298090914
-        best_single: 0.1481239298090914
-        pair_excess: 0.031210468856346485
-        structure: 0.2883192124864154
+        d_star: 0.14842729611019634
+        best_single: 0.14842729611019634
+        pair_excess: 0.031337029586853915
+        structure: 0.28842782039809495
         kind: 'null'
       - name: cal-ff-null-r44
         seed: 1043
-        d_star: 0.19612167445986473
-        best_single: 0.19612167445986473
-        pair_excess: 0.0018659369013807048
-        structure: 0.7629754925891628
+        d_star: 0.19494254801455446
+        best_single: 0.19494254801455446
+        pair_excess: -0.00012946814537040385
+        structure: 0.7519408196133367
         kind: 'null'
       - name: cal-ff-null-r45
         seed: 1044
-        d_star: 0.541828727015536
-        best_single: 0.541828727015536
+        d_star: 0.5421979049910746
+        best_single: 0.5421979049910746
         pair_excess: 0.0
-        structure: 0.9710855609481757
+        structure: 0.9713605215023249
         kind: 'null'
       - name: cal-ff-null-r46
         seed: 1045
         d_star: 0.0
-        best_single: -0.006618279582961906
-        pair_excess: -0.05338495020669254
-        structure: 0.4898417223450007
+        best_single: -0.0063556755284746025
+        pair_excess: -0.0512073265310653
+        structure: 0.48987144191324866
         kind: 'null'
       - name: cal-ff-null-r47
         seed: 1046
-        d_star: 0.28076542633806134
-        best_single: 0.28076542633806134
-        pair_excess: -0.15642615314183328
-        structure: 0.5578499903698734
+        d_star: 0.28135765074641417
+        best_single: 0.28135765074641417
+        pair_excess: -0.15543899378323844
+        structure: 0.558793185356745
         kind: 'null'
       - name: cal-ff-null-r48
         seed: 1047
         d_star: 0.0
-        best_single: -0.0071391810648939735
+        best_single: -0.003094185250474668
         pair_excess: 0.0
-        structure: 0.5777666864506044
+        structure: 0.5789900435283144
         kind: 'null'
       - name: cal-ff-null-r49
         seed: 1048
-        d_star: 0.056032614842003614
-        best_single: 0.056032614842003614
-        pair_excess: -0.0031760133583456085
-        structure: 0.6233861328234209
+        d_star: 0.05547231774442585
+        best_single: 0.05547231774442585
+        pair_excess: -0.002588834889194813
+        structure: 0.6229416012059781
         kind: 'null'
       - name: cal-ff-null-r50
         seed: 1049
-        d_star: 0.09710745509663621
-        best_single: 0.09710745509663621
-        pair_excess: -0.03850908635562644
-        structure: 0.37604572283665955
+        d_star: 0.11158826329494076
+        best_single: 0.11158826329494076
+        pair_excess: -0.042754950466106334
+        structure: 0.37599907082083645
         kind: 'null'
       - name: cal-ff-null-r51
         seed: 1050
-        d_star: 0.1658789259142477
-        best_single: 0.1658789259142477
-        pair_excess: 0.16428865106698742
-        structure: 1.1832796047272425
+        d_star: 0.16770445076880913
+        best_single: 0.1649636369317431
+        pair_excess: 0.16770445076880913
+        structure: 1.1823968582257052
         kind: 'null'
       - name: cal-ff-null-r52
         seed: 1051
-        d_star: 0.19634027928921183
-        best_single: 0.19634027928921183
-        pair_excess: 0.043646656413918294
-        structure: 0.7875042357082749
+        d_star: 0.1959060857534145
+        best_single: 0.1959060857534145
+        pair_excess: 0.04300798642174919
+        structure: 0.7877537155863319
         kind: 'null'
       - name: cal-ff-null-r53
         seed: 1052
-        d_star: 0.18705578823262747
-        best_single: 0.18705578823262747
-        pair_excess: -0.10105065248213074
-        structure: 0.5895944696317936
+        d_star: 0.1868334814451882
+        best_single: 0.1868334814451882
+        pair_excess: -0.10050275520875551
+        structure: 0.5893178810447031
         kind: 'null'
       - name: cal-ff-null-r54
         seed: 1053
-        d_star: 0.06226409205794825
-        best_single: 0.06226409205794825
-        pair_excess: 0.028720460829800287
-        structure: 0.6226669658326747
+        d_star: 0.0584957103207302
+        best_single: 0.0584957103207302
+        pair_excess: 0.026876605593150082
+        structure: 0.6205471571336396
         kind: 'null'
       - name: cal-ff-null-r55
         seed: 1054
-        d_star: 0.09436441286722164
-        best_single: 0.09436441286722164
+        d_star: 0.09442864564769038
+        best_single: 0.09442864564769038
         pair_excess: 0.0
-        structure: 0.4500337019353182
+        structure: 0.4502254981447131
         kind: 'null'
       - name: cal-ff-null-r56
         seed: 1055
-        d_star: 0.11193429885866546
-        best_single: 0.11193429885866546
-        pair_excess: -0.07824147303501394
-        structure: 0.40481160939253236
+        d_star: 0.11058147779155592
+        best_single: 0.11058147779155592
+        pair_excess: -0.07865829984873951
+        structure: 0.4043727031009145
         kind: 'null'
       - name: cal-ff-null-r57
         seed: 1056
-        d_star: 0.052079403573915495
-        best_single: 0.052079403573915495
-        pair_excess: -0.01965568282096186
-        structure: 0.4297942419213703
+        d_star: 0.05351993950344924
+        best_single: 0.05351993950344924
+        pair_excess: -0.02024889785514883
+        structure: 0.43042491043725434
         kind: 'null'
       - name: cal-ff-null-r58
         seed: 1057
-        d_star: 0.23425023300345738
-        best_single: 0.23425023300345738
-        pair_excess: -0.0757875521269723
-        structure: 0.47945016238260113
+        d_star: 0.23186251510781974
+        best_single: 0.23186251510781974
+        pair_excess: -0.07555494197027834
+        structure: 0.4792828443839652
         kind: 'null'
       - name: cal-ff-null-r59
         seed: 1058
-        d_star: 0.32220796916292693
-        best_single: 0.32220796916292693
-        pair_excess: 0.02728253893311483
-        structure: 0.7634938472626249
+        d_star: 0.23196606477329984
+        best_single: 0.23196606477329984
+        pair_excess: 0.02370456430218204
+        structure: 0.762860968212162
         kind: 'null'
       - name: cal-ff-gnull-r01
         seed: 9000
-        d_star: 0.4605507152865004
-        best_single: 0.4605507152865004
-        pair_excess: 0.00999224650175734
-        structure: 2.3791759846690677
+        d_star: 0.4596610108803565
+        best_single: 0.4596610108803565
+        pair_excess: 0.008908824987159392
+        structure: 2.3745460942303476
         kind: generator_null
       - name: cal-ff-gnull-r02
         seed: 9001
-        d_star: 0.25063782071347396
-        best_single: 0.25063782071347396
-        pair_excess: 0.19699337906275827
-        structure: 2.3841216201179787
+        d_star: 0.2516888660363067
+        best_single: 0.2516888660363067
+        pair_excess: 0.14228996847864706
+        structure: 2.3832757956039865
         kind: generator_null
       - name: cal-ff-gnull-r03
         seed: 9002
-        d_star: 0.5052946442759795
-        best_single: 0.5052946442759795
-        pair_excess: -0.005409691514055237
-        structure: 2.5507144262629513
+        d_star: 0.5473357438204733
+        best_single: 0.5473357438204733
+        pair_excess: -0.006146206813115174
+        structure: 2.7880225699340837
         kind: generator_null
       - name: cal-ff-gnull-r04
         seed: 9003
-        d_star: 0.2402979420238639
-        best_single: 0.2402979420238639
-        pair_excess: 0.18079638711234702
-        structure: 2.263700107369175
+        d_star: 0.23970273595717428
+        best_single: 0.23970273595717428
+        pair_excess: 0.18146055503562142
+        structure: 2.2649371574388977
         kind: generator_null
       - name: cal-ff-gnull-r05
         seed: 9004
-        d_star: 0.24552658314368292
-        best_single: 0.24552658314368292
-        pair_excess: 0.024466874010968365
-        structure: 2.1894402607156143
+        d_star: 0.24516340138880777
+        best_single: 0.24516340138880777
+        pair_excess: 0.023430832306200355
+        structure: 2.1914517569622696
         kind: generator_null
       - name: cal-ff-gnull-r06
         seed: 9005
-        d_star: 0.4461655423165021
-        best_single: 0.4461655423165021
-        pair_excess: 0.03192183475338839
-        structure: 2.4929519630542982
+        d_star: 0.4458314943214243
+        best_single: 0.4458314943214243
+        pair_excess: 0.03318731445146628
+        structure: 2.4957583715322897
         kind: generator_null
       - name: cal-ff-gnull-r07
         seed: 9006
-        d_star: 0.5389723831271744
-        best_single: 0.5389723831271744
-        pair_excess: 0.007701288946831308
-        structure: 2.65635125835107
+        d_star: 0.5367132956337772
+        best_single: 0.5367132956337772
+        pair_excess: 0.008277937415327785
+        structure: 2.64493654943446
         kind: generator_null
       - name: cal-ff-gnull-r08
         seed: 9007
-        d_star: 0.15560168215074444
-        best_single: 0.15560168215074444
-        pair_excess: 0.14120310155637983
-        structure: 2.7735190395610525
+        d_star: 0.16046310819581622
+        best_single: 0.15663938102341968
+        pair_excess: 0.16046310819581622
+        structure: 2.773448361014508
         kind: generator_null
       - name: cal-ff-gnull-r09
         seed: 9008
-        d_star: 0.17538447493967702
-        best_single: 0.06549195659130735
-        pair_excess: 0.17538447493967702
-        structure: 1.9963090405453752
+        d_star: 0.24462192920120474
+        best_single: 0.059202660403601115
+        pair_excess: 0.24462192920120474
+        structure: 1.9793703557305933
         kind: generator_null
       - name: cal-ff-gnull-r10
         seed: 9009
-        d_star: 0.008546309843659894
-        best_single: 0.008546309843659894
-        pair_excess: -0.021869471830355036
-        structure: 2.020502015171749
+        d_star: 0.00905744730205571
+        best_single: 0.00905744730205571
+        pair_excess: -0.020124617339979167
+        structure: 2.0222882755631137
         kind: generator_null
       - name: cal-ff-gnull-r11
         seed: 9010
-        d_star: 0.21542986557153987
-        best_single: 0.21542986557153987
-        pair_excess: -0.002014795381891643
-        structure: 1.8232427683432024
+        d_star: 0.2122302142357103
+        best_single: 0.2122302142357103
+        pair_excess: 0.005029930547451822
+        structure: 1.8218500543393028
         kind: generator_null
       - name: cal-ff-gnull-r12
         seed: 9011
-        d_star: 0.08462892155156476
-        best_single: -0.009372922601810885
-        pair_excess: 0.08462892155156476
-        structure: 2.15487761028773
+        d_star: 0.3259011728268717
+        best_single: 0.3259011728268717
+        pair_excess: 0.015478520358983339
+        structure: 2.2481014281808025
         kind: generator_null
       - name: cal-ff-gnull-r13
         seed: 9012
-        d_star: 0.268707134600648
-        best_single: 0.268707134600648
-        pair_excess: -0.07256548322847334
-        structure: 2.2729412813962115
+        d_star: 0.26960233256293986
+        best_single: 0.26960233256293986
+        pair_excess: -0.08657602423716448
+        structure: 2.271958982603645
         kind: generator_null
       - name: cal-ff-gnull-r14
         seed: 9013
-        d_star: 0.11648775047004467
-        best_single: 0.11648775047004467
-        pair_excess: 0.01421446446352903
-        structure: 2.4678142012602784
+        d_star: 0.11563006639039608
+        best_single: 0.11563006639039608
+        pair_excess: 0.01634629251918196
+        structure: 2.4660849361020536
         kind: generator_null
       - name: cal-ff-gnull-r15
         seed: 9014
-        d_star: 0.0642534471280638
-        best_single: 0.0642534471280638
-        pair_excess: -0.011270256289375724
-        structure: 1.8329027018483253
+        d_star: 0.062913969187668
+        best_single: 0.062913969187668
+        pair_excess: -0.02543743157663747
+        structure: 1.8326602144668058
         kind: generator_null
       - name: cal-ff-gnull-r16
         seed: 9015
-        d_star: 0.414789627060545
-        best_single: 0.414789627060545
-        pair_excess: -0.0020217694856583535
-        structure: 2.2899127226790315
+        d_star: 0.4161622297163068
+        best_single: 0.4161622297163068
+        pair_excess: -0.001966744104465623
+        structure: 2.291917882798244
         kind: generator_null
       - name: cal-ff-gnull-r17
         seed: 9016
-        d_star: 0.26126937181642107
-        best_single: 0.26126937181642107
-        pair_excess: 0.015260700446724229
-        structure: 2.530548123331448
+        d_star: 0.2620859474603693
+        best_single: 0.2620859474603693
+        pair_excess: 0.014510835724818816
+        structure: 2.530032123072626
         kind: generator_null
       - name: cal-ff-gnull-r18
         seed: 9017
-        d_star: 0.2064841817422508
-        best_single: 0.2064841817422508
-        pair_excess: 0.045989224842736265
-        structure: 2.0924491834527563
+        d_star: 0.207138426622835
+        best_single: 0.207138426622835
+        pair_excess: 0.044744815900135126
+        structure: 2.0937511462975102
         kind: generator_null
       - name: cal-ff-gnull-r19
         seed: 9018
-        d_star: 0.4994609902148369
-        best_single: 0.4994609902148369
-        pair_excess: 0.029520325958705684
-        structure: 2.8693882179664567
+        d_star: 0.5019597062073851
+        best_single: 0.5019597062073851
+        pair_excess: 0.026016806741161025
+        structure: 2.872239686092418
         kind: generator_null
       - name: cal-ff-gnull-r20
         seed: 9019
-        d_star: 0.5104154042946311
-        best_single: 0.5104154042946311
-        pair_excess: -0.2042943019857837
-        structure: 2.8468061771570152
+        d_star: 0.5104511548035915
+        best_single: 0.5104511548035915
+        pair_excess: -0.2009190923358517
+        structure: 2.8506769629364195
         kind: generator_null
