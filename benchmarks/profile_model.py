@@ -78,7 +78,7 @@ def landing_profile(params, repeats: int) -> dict:
     t_out = _output_times(0.1, 1200.0)
     args = (DEFAULT_RTOL, DEFAULT_ATOL, 1e-3, 200_000)
     packed = pack(params)
-    y_out, _, steps, output_max = integrate(packed.arrays, packed.y0, t_out, *args)
+    y_out, _, steps, output_max, _ = integrate(packed.arrays, packed.y0, t_out, *args)
     rhs_calls = 6 * steps + 1      # six new stages per step (FSAL) and the first slope; settle re-evaluations not counted
     _rhs_loop(packed.arrays, t_out, y_out, 10)
     parts = {"pack": [], "integrate": [], "rhs_alone": [], "observe": [], "flags": [], "table": []}
@@ -87,7 +87,7 @@ def landing_profile(params, repeats: int) -> dict:
         t0 = clock()
         packed = pack(params)
         t1 = clock()
-        y_out, status, steps, output_max = integrate(packed.arrays, packed.y0, t_out, *args)
+        y_out, status, steps, output_max, _ = integrate(packed.arrays, packed.y0, t_out, *args)
         t2 = clock()
         _rhs_loop(packed.arrays, t_out, y_out, rhs_calls)
         t3 = clock()
@@ -114,13 +114,17 @@ def batch_profile(params, size: int, repeats: int) -> dict:
     args = (DEFAULT_RTOL, DEFAULT_ATOL, 1e-3, 200_000)
     from concurrent.futures import ThreadPoolExecutor
 
+    def adaptive(y0s):              # no set replays steps
+        return np.zeros((0, 0)), np.zeros(y0s.shape[0], dtype=np.int64)
+
     def kernel(stacked, y0s, threads):
         if threads == 1:
-            return [integrate_batch(stacked, y0s, t_out, *args)]
+            return [integrate_batch(stacked, y0s, t_out, *args, *adaptive(y0s))]
         half = -(-y0s.shape[0] // threads)
         pieces = [(tuple(a[i:i + half] for a in stacked), y0s[i:i + half]) for i in range(0, y0s.shape[0], half)]
         with ThreadPoolExecutor(max_workers=threads) as pool:
-            return list(pool.map(lambda piece: integrate_batch(piece[0], piece[1], t_out, *args), pieces))
+            return list(pool.map(lambda piece: integrate_batch(piece[0], piece[1], t_out, *args,
+                                                               *adaptive(piece[1])), pieces))
 
     packed = [pack(p) for p in sets]
     stacked = tuple(np.stack([item.arrays[k] for item in packed]) for k in range(len(packed[0].arrays)))
@@ -140,7 +144,7 @@ def batch_profile(params, size: int, repeats: int) -> dict:
         kernel(stacked, y0s, 1)
         t3 = clock()
         w3 = wall()
-        y_out, status, steps, observed, output_max = kernel(stacked, y0s, 2)[0]
+        y_out, status, steps, observed, output_max, _, _ = kernel(stacked, y0s, 2)[0]
         w4 = wall()
         t4 = clock()
         n = y_out.shape[0]

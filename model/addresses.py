@@ -12,6 +12,7 @@ from __future__ import annotations
 import difflib
 import re
 from collections.abc import Mapping
+from dataclasses import replace
 
 from model.errors import ParameterError
 from model.parameters import ModelParameters, parse_parameters
@@ -87,8 +88,29 @@ def updated(params: ModelParameters, /, *, values: Mapping[str, float]) -> Model
     ``{"heel.normal.a": 1e10, "shank_soft.mass_kg": 5.0}``. Revalidated (an
     error names the file path, e.g. ``components.heel.normal.a``); an unknown
     address raises ParameterError naming it."""
+    labels = {c.label: c for c in params.components}
+    firsts = {_keys(a)[0] if isinstance(a, str) and _ADDRESS.match(a) else None for a in values}
+    if values and firsts <= labels.keys():
+        return _updated_components(params, values, {label: labels[label] for label in firsts})
     mapping = params.to_mapping()          # a fresh tree each call: safe to edit in place
     for address, value in values.items():
         node, key = _locate(mapping, address)
         node[key] = value
     return parse_parameters(mapping)
+
+
+def _updated_components(params: ModelParameters, values: Mapping[str, float], touched: dict) -> ModelParameters:
+    """``updated`` when every address is in a component: only those components are parsed
+    again (a component's parse reads its own entry and the body plan, which is unchanged),
+    so a fit's parameter sets cost a tenth of a whole parse; the result is equal to it
+    (tests/test_model_parameters.py)."""
+    from model.components.registry import parse_component   # components import model.parameters
+
+    tree = {"bodies": {}, "components": {label: c.to_mapping() for label, c in touched.items()}}
+    for address, value in values.items():
+        node, key = _locate(tree, address)
+        node[key] = value
+    components = tuple(parse_component(tree["components"][c.label], f"components.{c.label}", label=c.label,
+                                       plan=params.plan) if c.label in touched else c
+                       for c in params.components)
+    return replace(params, components=components)

@@ -39,29 +39,99 @@ B1, B3, B4, B5, B6 = 35 / 384, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84
 E1, E3, E4, E5, E6, E7 = 71 / 57600, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40
 
 
+@njit(cache=True, inline="always")
+def _start(model, y0, t_out):
+    """Workspace, the stage slopes k1..k7 (k1 at the start), the stage and end states of a
+    step, the state, the outputs (the first row filled when ok), the outputs' maxima and the body
+    states at the start; ok is False if the mass matrix at y0 is not positive definite."""
+    n = y0.shape[0]
+    work = make_workspace(model)
+    k1, k2, k3, k4, k5, k6, k7 = np.empty(n), np.empty(n), np.empty(n), np.empty(n), np.empty(n), \
+        np.empty(n), np.empty(n)
+    y = y0.copy()
+    y_out = np.full((t_out.shape[0], n), np.nan)
+    ok = derivatives(t_out[0], y, model, work, k1)
+    output_max = work[7].copy() if ok else np.full(work[7].shape[0], -np.inf)
+    if ok:
+        y_out[0] = y
+    return (work, k1, k2, k3, k4, k5, k6, k7, np.empty(n), np.empty(n), y, y_out, output_max,
+            work[0].copy(), work[1].copy(), ok)
+
+
+@njit(cache=True, inline="always")
+def _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work):
+    """One Dormand-Prince step of h from (t, y) with slope k1: y_new and its slope k7 (FSAL).
+    Returns False if the mass matrix at y_new is not positive definite."""
+    n = y.shape[0]
+    for i in range(n):
+        stage[i] = y[i] + h * A21 * k1[i]
+    derivatives(t + C2 * h, stage, model, work, k2)
+    for i in range(n):
+        stage[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i])
+    derivatives(t + C3 * h, stage, model, work, k3)
+    for i in range(n):
+        stage[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i])
+    derivatives(t + C4 * h, stage, model, work, k4)
+    for i in range(n):
+        stage[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
+    derivatives(t + C5 * h, stage, model, work, k5)
+    for i in range(n):
+        stage[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
+    derivatives(t + h, stage, model, work, k6)
+    for i in range(n):
+        y_new[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
+    return derivatives(t + h, y_new, model, work, k7)
+
+
+@njit(cache=True, inline="always")
+def _accept(t, h, y, y_new, k1, k7, t_out, y_out, next_out, output_max, model, work, pos0, vel0):
+    """Take the step (t, y) -> (t + h, y_new): the output samples it spans (cubic Hermite),
+    the outputs' running maxima, the components' own states. Returns the next output index."""
+    n = y.shape[0]
+    n_out = t_out.shape[0]
+    t_new = t + h
+    while next_out < n_out and t_out[next_out] <= t_new + 1e-12 * h:
+        theta = (t_out[next_out] - t) / h
+        h00 = (1.0 + 2.0 * theta) * (1.0 - theta) ** 2
+        h10 = theta * (1.0 - theta) ** 2
+        h01 = theta * theta * (3.0 - 2.0 * theta)
+        h11 = theta * theta * (theta - 1.0)
+        for i in range(n):
+            y_out[next_out, i] = (h00 * y[i] + h10 * h * k1[i]
+                                  + h01 * y_new[i] + h11 * h * k7[i])
+        next_out += 1
+    for i in range(n):
+        y[i] = y_new[i]
+        k1[i] = k7[i]
+    outputs = work[7]                          # written by the k7 call at (t_new, y_new)
+    for i in range(outputs.shape[0]):
+        output_max[i] = max(output_max[i], outputs[i])
+    # work holds the kinematics of y_new (the k7 call); a touch point set
+    # at touchdown changes the forces, so the end slope is recomputed
+    if settle_states(model, work, pos0, vel0, h, y):
+        derivatives(t_new, y, model, work, k1)
+    pos0[:, :] = work[0]
+    vel0[:, :] = work[1]
+    return next_out
+
+
 @njit(cache=True, nogil=True)
 def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
     """Integrate from t_out[0]; returns (y_out (n_out, n), status, n_steps,
-    output_max): output_max is the largest value of each component output
-    slot over all accepted step ends, so a brief peak between output samples
-    (e.g. pad over-compression) is still seen."""
+    output_max, step_sizes): output_max is the largest value of each component
+    output slot over all accepted step ends, so a brief peak between output
+    samples (e.g. pad over-compression) is still seen; step_sizes are the
+    accepted steps [s], in order, for ``replay``."""
     n = y0.shape[0]
     n_out = t_out.shape[0]
-    work = make_workspace(model)
-    k1, k2, k3, k4 = np.empty(n), np.empty(n), np.empty(n), np.empty(n)
-    k5, k6, k7 = np.empty(n), np.empty(n), np.empty(n)
-    stage = np.empty(n)
-    y_new = np.empty(n)
-    y = y0.copy()
-    y_out = np.full((n_out, n), np.nan)
+    (work, k1, k2, k3, k4, k5, k6, k7, stage, y_new, y, y_out, output_max,
+     pos0, vel0, ok) = _start(model, y0, t_out)        # pos0, vel0: body states at the step start
+    accepted = np.empty(256)
+    n_accepted = 0
+    if not ok:
+        return y_out, 4, 0, output_max, accepted[:0]
     t = t_out[0]
     t_end = t_out[n_out - 1]
-    output_max = np.full(work[7].shape[0], -np.inf)
-    if not derivatives(t, y, model, work, k1):
-        return y_out, 4, 0, output_max
-    output_max[:] = work[7]
-    pos0, vel0 = work[0].copy(), work[1].copy()        # body states at the step start
-    y_out[0] = y
     next_out = 1
     h = min(1e-5, max_step_s)
     h_min = 1e-13
@@ -73,24 +143,7 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
             break
         steps += 1
         h = min(h, max_step_s, t_end - t)
-        for i in range(n):
-            stage[i] = y[i] + h * A21 * k1[i]
-        derivatives(t + C2 * h, stage, model, work, k2)
-        for i in range(n):
-            stage[i] = y[i] + h * (A31 * k1[i] + A32 * k2[i])
-        derivatives(t + C3 * h, stage, model, work, k3)
-        for i in range(n):
-            stage[i] = y[i] + h * (A41 * k1[i] + A42 * k2[i] + A43 * k3[i])
-        derivatives(t + C4 * h, stage, model, work, k4)
-        for i in range(n):
-            stage[i] = y[i] + h * (A51 * k1[i] + A52 * k2[i] + A53 * k3[i] + A54 * k4[i])
-        derivatives(t + C5 * h, stage, model, work, k5)
-        for i in range(n):
-            stage[i] = y[i] + h * (A61 * k1[i] + A62 * k2[i] + A63 * k3[i] + A64 * k4[i] + A65 * k5[i])
-        derivatives(t + h, stage, model, work, k6)
-        for i in range(n):
-            y_new[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
-        spd = derivatives(t + h, y_new, model, work, k7)
+        spd = _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work)
         total = 0.0
         for i in range(n):
             scale = atol + rtol * max(abs(y[i]), abs(y_new[i]))
@@ -104,30 +157,14 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
                 break
             continue
         if error <= 1.0:
-            t_new = t + h
-            while next_out < n_out and t_out[next_out] <= t_new + 1e-12 * h:
-                theta = (t_out[next_out] - t) / h
-                h00 = (1.0 + 2.0 * theta) * (1.0 - theta) ** 2
-                h10 = theta * (1.0 - theta) ** 2
-                h01 = theta * theta * (3.0 - 2.0 * theta)
-                h11 = theta * theta * (theta - 1.0)
-                for i in range(n):
-                    y_out[next_out, i] = (h00 * y[i] + h10 * h * k1[i]
-                                          + h01 * y_new[i] + h11 * h * k7[i])
-                next_out += 1
-            t = t_new
-            for i in range(n):
-                y[i] = y_new[i]
-                k1[i] = k7[i]
-            outputs = work[7]                          # written by the k7 call at (t_new, y_new)
-            for i in range(outputs.shape[0]):
-                output_max[i] = max(output_max[i], outputs[i])
-            # work holds the kinematics of y_new (the k7 call); a touch point set
-            # at touchdown changes the forces, so the end slope is recomputed
-            if settle_states(model, work, pos0, vel0, h, y):
-                derivatives(t, y, model, work, k1)
-            pos0[:, :] = work[0]
-            vel0[:, :] = work[1]
+            if n_accepted == accepted.shape[0]:
+                longer = np.empty(2 * n_accepted)
+                longer[:n_accepted] = accepted
+                accepted = longer
+            accepted[n_accepted] = h
+            n_accepted += 1
+            next_out = _accept(t, h, y, y_new, k1, k7, t_out, y_out, next_out, output_max, model, work, pos0, vel0)
+            t += h
             factor = 5.0 if error == 0.0 else min(5.0, max(0.2, 0.9 * error ** -0.2))
             h *= factor
         else:
@@ -135,6 +172,43 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
             if h < h_min:
                 status = 1
                 break
+    return y_out, status, steps, output_max, accepted[:n_accepted]
+
+
+@njit(cache=True, nogil=True)
+def replay(model, y0, t_out, step_sizes):
+    """Integrate with the given step sizes, in order and without error control; the same
+    outputs as ``integrate``. A parameter set replayed on another set's accepted steps
+    moves with its parameters continuously, so finite differences across nearby sets
+    see the parameters only, never a change of step sequence (internal numerical
+    differentiation, Bock 1981); replayed on its own steps a set reproduces ``integrate``
+    exactly. Status 3 (non-finite state) or 4 (mass matrix) ends it early."""
+    n = y0.shape[0]
+    n_out = t_out.shape[0]
+    (work, k1, k2, k3, k4, k5, k6, k7, stage, y_new, y, y_out, output_max,
+     pos0, vel0, ok) = _start(model, y0, t_out)
+    if not ok:
+        return y_out, 4, 0, output_max
+    t = t_out[0]
+    next_out = 1
+    status = 0
+    steps = 0
+    for h in step_sizes:
+        steps += 1
+        if not _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work):
+            status = 4
+            break
+        finite = True
+        for i in range(n):
+            if not math.isfinite(y_new[i]):
+                finite = False
+        if not finite:
+            status = 3
+            break
+        next_out = _accept(t, h, y, y_new, k1, k7, t_out, y_out, next_out, output_max, model, work, pos0, vel0)
+        t += h
+    if status == 0 and next_out < n_out:
+        status = 2                                  # the steps end before the last output time
     return y_out, status, steps, output_max
 
 
@@ -146,9 +220,12 @@ def _one_set(models, s):
 
 
 @njit(cache=True, nogil=True)
-def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps):
-    """``integrate`` then ``observe`` for a tuple of stacked model arrays
-    (leading axis = parameter set). Runs without the GIL, so callers can
+def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, replay_steps, replay_counts):
+    """``integrate`` (or ``replay`` on the first replay_counts[s] entries of
+    replay_steps[s], where that count is positive) then ``observe`` for a tuple
+    of stacked model arrays (leading axis = parameter set); replay_steps may
+    have no rows when no set replays. Returns the accepted steps of every set,
+    padded with zeros, and their counts. Runs without the GIL, so callers can
     spread chunks over threads (a numba prange would compile everything twice)."""
     n_sets = y0s.shape[0]
     n_out = t_out.shape[0]
@@ -164,9 +241,22 @@ def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps):
     reactions = np.empty((n_sets, n_out, shapes[5].shape[1]))
     residual = np.empty((n_sets, n_out, 2))
     output_max = np.empty((n_sets, shapes[2].shape[1]))
+    step_sizes = np.zeros((n_sets, 256))
+    step_counts = np.zeros(n_sets, dtype=np.int64)
     for s in range(n_sets):
         model = _one_set(models, s)
-        result, code, count, highest = integrate(model, y0s[s], t_out, rtol, atol, max_step_s, max_steps)
+        if replay_counts.shape[0] > 0 and replay_counts[s] > 0:
+            sizes = replay_steps[s, :replay_counts[s]]
+            result, code, count, highest = replay(model, y0s[s], t_out, sizes)
+        else:
+            result, code, count, highest, sizes = integrate(model, y0s[s], t_out, rtol, atol, max_step_s,
+                                                            max_steps)
+        if sizes.shape[0] > step_sizes.shape[1]:
+            wider = np.zeros((n_sets, max(sizes.shape[0], 2 * step_sizes.shape[1])))
+            wider[:, :step_sizes.shape[1]] = step_sizes
+            step_sizes = wider
+        step_counts[s] = sizes.shape[0]
+        step_sizes[s, :sizes.shape[0]] = sizes
         output_max[s] = highest
         y_out[s] = result
         status[s] = code
@@ -180,4 +270,4 @@ def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps):
         reactions[s] = seen[5]
         residual[s] = seen[6]
     return (y_out, status, steps, (positions, velocities, outputs, energies, kinetic, reactions, residual),
-            output_max)
+            output_max, step_sizes, step_counts)

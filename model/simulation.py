@@ -17,7 +17,7 @@ import numpy as np
 
 from model._kernel_cache import announce_compile
 from model.errors import ParameterError
-from model.integrator import STATUS_MESSAGES, integrate, integrate_batch
+from model.integrator import STATUS_MESSAGES, integrate, integrate_batch, replay
 from model.observables import observe
 from model.packed import PackedModel, pack
 from model.parameters import ModelParameters, parse_parameters
@@ -51,20 +51,22 @@ class SimulationResult:
     ``table``: pandas DataFrame, SI units, one row per output sample (columns in
     model/results_table.py), built on first use; ``ok``: no flags; ``flags``:
     reasons the result must not be trusted; ``variant``; ``params``; ``steps``:
-    accepted+rejected integrator steps; ``summary()``: peak values;
+    accepted+rejected integrator steps; ``step_sizes``: the accepted steps [s], which
+    ``replay_steps`` of ``simulate`` and ``simulate_batch`` take; ``summary()``: peak values;
     ``pose(body)`` and ``point_trajectory(body, ...)``: any body of the
     parameter set, in every variant.
     """
 
     def __init__(self, packed: PackedModel, params: ModelParameters, variant: str,
                  t_out: np.ndarray, y_out: np.ndarray, status: int, steps: int, output_max: np.ndarray,
-                 observed=None):
+                 observed=None, step_sizes: np.ndarray | None = None):
         self.packed = packed
         self.params = params
         self.variant = variant
         self.time_from_touchdown_s = t_out
         self.states = y_out
         self.steps = int(steps)
+        self.step_sizes = np.zeros(0) if step_sizes is None else step_sizes
         self.output_max = output_max
         self.observed = observe(packed.arrays, t_out, y_out) if observed is None else observed
         self.flags = tuple(self._flags(status))
@@ -116,6 +118,16 @@ def _as_parameters(params, initial=None) -> ModelParameters:
     return params if initial is None else params.with_initial(initial)
 
 
+def _replay_sizes(step_sizes, t_out: np.ndarray) -> np.ndarray:
+    """Steps to replay, checked: positive and spanning the output times."""
+    sizes = np.ascontiguousarray(step_sizes, dtype=float)
+    span = t_out[-1] - t_out[0]
+    if sizes.ndim != 1 or not sizes.size or not np.all(sizes > 0) or abs(sizes.sum() - span) > 1e-9 * span:
+        raise ParameterError("replay_steps", f"positive step sizes [s] summing to the duration {span:g} s",
+                             f"{sizes.size} steps summing to {sizes.sum():g} s")
+    return sizes
+
+
 def _output_times(duration_s: float, output_rate_hz: float) -> np.ndarray:
     if not (isinstance(duration_s, (int, float)) and math.isfinite(duration_s) and duration_s > 0):
         raise ParameterError("duration_s", "a positive number of seconds", duration_s)
@@ -128,7 +140,7 @@ def _output_times(duration_s: float, output_rate_hz: float) -> np.ndarray:
 def simulate(params, /, *, variant: str = "wobbling", duration_s: float = 0.1,
              output_rate_hz: float = 1200.0, rtol: float = DEFAULT_RTOL, atol: float = DEFAULT_ATOL,
              max_step_s: float = 1e-3, max_steps: int = 200_000,
-             locked_coordinates: tuple = (), initial=None) -> SimulationResult:
+             locked_coordinates: tuple = (), initial=None, replay_steps=None) -> SimulationResult:
     """Simulate a landing from touchdown (t = 0) for ``duration_s`` [s].
 
     params: ModelParameters (or a mapping, parsed); variant: one of the
@@ -137,21 +149,31 @@ def simulate(params, /, *, variant: str = "wobbling", duration_s: float = 0.1,
     tolerances (relative, absolute in SI units of the state);
     locked_coordinates: coordinate names held still (testing aid); initial:
     a touchdown state in the layout of the file's ``initial:`` block, used
-    instead of it (per-trial touchdowns need no separate parameter files).
+    instead of it (per-trial touchdowns need no separate parameter files);
+    replay_steps: step sizes [s] (another result's ``step_sizes``) to integrate
+    with, in order and without error control, instead of adaptive steps (for
+    finite differences, see model.integrator.replay).
     """
     params = _as_parameters(params, initial)
     t_out = _output_times(duration_s, output_rate_hz)
     packed = pack(params, variant=variant, locked_coordinates=tuple(locked_coordinates))
-    announce_compile(integrate)
-    y_out, status, steps, output_max = integrate(packed.arrays, packed.y0, t_out, float(rtol), float(atol),
-                                                 float(max_step_s), int(max_steps))
-    return SimulationResult(packed, params, variant, t_out, y_out, int(status), int(steps), output_max)
+    if replay_steps is None:
+        announce_compile(integrate)
+        y_out, status, steps, output_max, sizes = integrate(packed.arrays, packed.y0, t_out, float(rtol),
+                                                            float(atol), float(max_step_s), int(max_steps))
+    else:
+        sizes = _replay_sizes(replay_steps, t_out)
+        announce_compile(replay)
+        y_out, status, steps, output_max = replay(packed.arrays, packed.y0, t_out, sizes)
+    return SimulationResult(packed, params, variant, t_out, y_out, int(status), int(steps), output_max,
+                            step_sizes=sizes)
 
 
 def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: float = 0.1,
                    output_rate_hz: float = 1200.0, rtol: float = DEFAULT_RTOL,
                    atol: float = DEFAULT_ATOL, max_step_s: float = 1e-3,
-                   max_steps: int = 200_000, threads: int | None = None) -> list[SimulationResult]:
+                   max_steps: int = 200_000, threads: int | None = None,
+                   replay_steps=None) -> list[SimulationResult]:
     """``simulate`` for many parameter sets, run in parallel threads (default: one per CPU).
 
     The sets are packed one by one in this thread (Python, on the GIL) while
@@ -160,11 +182,18 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
     components) are stacked and integrated together, in chunks of at most
     ``PIPELINE_CHUNK``; each set's integration is independent of the others
     in its chunk, so the results do not depend on the chunking. Tables are
-    built only when a result's ``.table`` is read.
+    built only when a result's ``.table`` is read. ``replay_steps``: one entry per
+    set, step sizes [s] to replay (as in ``simulate``) or None for adaptive steps.
     """
     threads = max(1, int(threads or os.cpu_count() or 1))
     t_out = _output_times(duration_s, output_rate_hz)
     params_list = list(params_list)
+    if replay_steps is None:
+        replay_steps = [None] * len(params_list)
+    replay_steps = [None if sizes is None else _replay_sizes(sizes, t_out) for sizes in replay_steps]
+    if len(replay_steps) != len(params_list):
+        raise ParameterError("replay_steps", f"one entry per parameter set ({len(params_list)})",
+                             f"{len(replay_steps)} entries")
     chunk_size = max(1, min(PIPELINE_CHUNK, -(-len(params_list) // threads)))
     sets, packed = [], []
 
@@ -172,8 +201,13 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
         stacked = tuple(np.stack([packed[i].arrays[k] for i in indices])
                         for k in range(len(packed[indices[0]].arrays)))
         y0s = np.stack([packed[i].y0 for i in indices])
+        counts = np.array([0 if replay_steps[i] is None else replay_steps[i].size for i in indices])
+        steps = np.zeros((len(indices) if counts.any() else 0, counts.max()))
+        for row, i in enumerate(indices):
+            if counts[row]:
+                steps[row, :counts[row]] = replay_steps[i]
         return indices, integrate_batch(stacked, y0s, t_out, float(rtol), float(atol),
-                                        float(max_step_s), int(max_steps))
+                                        float(max_step_s), int(max_steps), steps, counts)
 
     announce_compile(integrate_batch)
     futures, pending = [], {}
@@ -192,9 +226,10 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
         futures += [pool.submit(run, group) for group in pending.values()]
         results: list = [None] * len(packed)
         for future in futures:
-            indices, (y_out, status, steps, observed, output_max) = future.result()
+            indices, (y_out, status, steps, observed, output_max, sizes, counts) = future.result()
             for j, i in enumerate(indices):
                 results[i] = SimulationResult(packed[i], sets[i], variant, t_out, y_out[j],
                                               int(status[j]), int(steps[j]), output_max[j],
-                                              observed=tuple(array[j] for array in observed))
+                                              observed=tuple(array[j] for array in observed),
+                                              step_sizes=sizes[j, :counts[j]].copy())
     return results

@@ -297,3 +297,59 @@ def test_pose_and_point_trajectory_of_any_body(variant):
         np.testing.assert_allclose(table.wobble_trunk_soft_axial_m, 0.0, atol=1e-12)
     else:
         assert moved.max() > 1e-3                                  # it wobbles
+
+
+def test_a_set_replayed_on_its_own_steps_is_the_same_landing():
+    """Replay is the adaptive integration without the step control: on the accepted
+    steps of a set it repeats every operation, single or in a batch."""
+    seed = parse_parameters(seed_mapping())
+    adaptive = simulate(seed)
+    assert adaptive.step_sizes.size and abs(adaptive.step_sizes.sum() - 0.1) < 1e-12
+    again = simulate(seed, replay_steps=adaptive.step_sizes)
+    both = simulate_batch([seed, seed], replay_steps=[None, adaptive.step_sizes], threads=1)
+    for result in (again, *both):
+        assert result.ok
+        np.testing.assert_array_equal(result.states, adaptive.states)
+        np.testing.assert_array_equal(result.step_sizes, adaptive.step_sizes)
+    assert again.steps == adaptive.step_sizes.size < adaptive.steps      # the rejected tries are not repeated
+
+
+@pytest.mark.parametrize("address, field", (("heel", ("normal", "a")), ("heel", ("normal", "c")),
+                                            ("knee_torque", ("stiffness_n_m_per_deg",)),
+                                            ("ankle_torque", ("damping_n_m_s_per_deg",))))
+def test_a_difference_quotient_on_the_base_steps_is_the_derivative(address, field):
+    """d GRF / d parameter from a 0.1 % step, replayed on the base's steps, against a
+    central difference at rtol 1e-10, atol 1e-12 (the derivative of the exact solution
+    to about 1e-6). Replayed, the quotient differs from it by the discretisation at the
+    default tolerances: measured 0.04-2.4 % of the derivative's peak, so 5 % is allowed.
+    With adaptive steps of its own the perturbed set gets a step sequence of its own,
+    and the quotient was 0.6-66 % off (the ankle damping's 66 %)."""
+    from model.results_table import ground_force_sums
+
+    def moved(factor):
+        mapping = seed_mapping()
+        block = mapping["components"][address]
+        for key in field[:-1]:
+            block = block[key]
+        block[field[-1]] *= factor
+        return parse_parameters(mapping)
+
+    def grf(result):
+        return ground_force_sums(result)[1]
+
+    rel = 1e-3
+    tight = {"rtol": 1e-10, "atol": 1e-12}
+    exact = (grf(simulate(moved(1 + rel), **tight)) - grf(simulate(moved(1 - rel), **tight))) / (2 * rel)
+    base = simulate(moved(1.0))
+    replayed = (grf(simulate(moved(1 + rel), replay_steps=base.step_sizes)) - grf(base)) / rel
+    scale = np.abs(exact).max()
+    assert scale > 100.0                                  # N per unit relative change: a real effect
+    assert np.abs(replayed - exact).max() < 0.05 * scale
+
+
+def test_replay_steps_that_do_not_span_the_landing_are_refused():
+    seed = parse_parameters(seed_mapping())
+    with pytest.raises(ParameterError, match="replay_steps"):
+        simulate(seed, replay_steps=np.full(10, 1e-3))           # 10 ms of a 100 ms landing
+    with pytest.raises(ParameterError, match="replay_steps"):
+        simulate_batch([seed], replay_steps=[np.array([0.2, -0.1])])

@@ -203,6 +203,38 @@ def test_every_address_reads_and_sets_its_value():
         assert parameter_value(updated(params, values={address: new}), address) == pytest.approx(new), address
 
 
+def test_a_component_address_parses_only_its_component_and_equals_a_whole_parse():
+    """updated() re-parses only the components its addresses name (the body plan, which
+    their parse reads, is unchanged); for every component address of the seed, and of a
+    set with every library entry on, the set equals a parse of the whole edited mapping,
+    in its mapping and in every packed array."""
+    import numpy as np
+
+    from model.library import ENTRIES, apply_all
+    from model.packed import pack
+
+    everything = parse_parameters(apply_all(seed_mapping(), {name: {} for name in ENTRIES}))
+    for params in (parse_parameters(seed_mapping()), everything):
+        labels = {c.label for c in params.components}
+        addresses = [a for a in parameter_addresses(params) if a.split(".")[0].split("[")[0] in labels]
+        assert len(addresses) > 40
+        for address in addresses:
+            value = parameter_value(params, address)
+            new = 0.9 * value if value else 0.1
+            fast = updated(params, values={address: new})
+            mapping = params.to_mapping()
+            label, rest = address.split(".", 1)
+            node = mapping["components"][label]
+            keys = [int(k) if k.isdigit() else k for k in rest.replace("[", ".").replace("]", "").split(".")]
+            for key in keys[:-1]:
+                node = node[key]
+            node[keys[-1]] = new
+            whole = parse_parameters(mapping)
+            assert fast.to_mapping() == whole.to_mapping(), address
+            for mine, theirs in zip(pack(fast).arrays, pack(whole).arrays):
+                np.testing.assert_array_equal(mine, theirs, err_msg=address)
+
+
 def test_an_address_stays_valid_when_other_components_come_and_go():
     mapping = seed_mapping()
     before = parse_parameters(mapping)

@@ -10,7 +10,11 @@ bounded, deterministic (no random start). Each free parameter is mapped onto
 difference step and one trust radius suit every parameter. The Jacobian is a
 forward difference (backward at the upper bound) of step ``diff_step`` in that
 coordinate; every perturbed parameter set of one Jacobian, for every trial, is
-integrated in ONE ``model.simulate_batch`` call. The time-shift nuisance needs
+integrated in ONE ``model.simulate_batch`` call, on the step sequence of its
+trial's base simulation (``replay_steps``). Adaptive steps would differ between
+the base and a set 0.2 % of a span away, and the difference quotient would see
+that change of discretisation (the integrator's tolerance over the step) beside
+the parameter's effect; on one step sequence it sees the parameter only. The time-shift nuisance needs
 no simulation: its column re-reads the base simulations at shifted times.
 
 A parameter set that fails to integrate (or that the model refuses) gives
@@ -133,8 +137,11 @@ class _Problem:
         except ParameterError:
             return None
 
-    def simulate(self, units) -> list:
-        """Tables (or None for a failure) for each u in ``units`` and each trial: [u][trial]."""
+    def simulate(self, units, replay=None) -> list:
+        """(table, parameter set, step sizes) or None for a failure, for each u in ``units``
+        and each trial: [u][trial]. ``replay``: per trial, the step sizes to integrate with
+        (None: adaptive)."""
+        replay = replay or [None] * len(self.trials)
         sets, where = [], []
         for i, u in enumerate(units):
             candidate = self.candidate(u)
@@ -148,11 +155,12 @@ class _Problem:
                 where.append((i, j))
         tables = [[None] * len(self.trials) for _ in units]
         results = simulate_batch(sets, variant=self.objective.variant, duration_s=self.duration_s,
-                                 output_rate_hz=self.output_rate_hz, threads=self.threads) if sets else []
+                                 output_rate_hz=self.output_rate_hz, threads=self.threads,
+                                 replay_steps=[replay[j] for _, j in where]) if sets else []
         for (i, j), candidate_set, result in zip(where, sets, results):
             if not np.all(np.isfinite(result.states)):
                 self.failures += 1
-            tables[i][j] = (fit_columns(result), candidate_set)
+            tables[i][j] = (fit_columns(result), candidate_set, result.step_sizes)
         self.failures += sum(1 for row in tables for cell in row if cell is None)
         return tables
 
@@ -171,7 +179,7 @@ class _Problem:
                                      f"failed for {trial.name}")
                 channels = {name: np.full(size, PENALTY) for name, size in reference.items()}
             else:
-                table, candidate_set = cell
+                table, candidate_set, _ = cell
                 channels = trial_residuals(table, candidate_set, trial, shift_s=self.shift(u, trial),
                                            objective=self.objective)
             parts[trial.name] = channels
@@ -215,7 +223,8 @@ class _Problem:
             steps.append(h)
             perturbed.append(moved)
         model_columns = [j for j, p in enumerate(self.free) if not p.is_time_shift]
-        simulated = self.simulate([perturbed[j] for j in model_columns])
+        replay = [None if cell is None else cell[2] for cell in base_tables]
+        simulated = self.simulate([perturbed[j] for j in model_columns], replay=replay)
         tables = {j: simulated[k] for k, j in enumerate(model_columns)}
         jacobian = np.zeros((len(base), len(u)))
         for j in range(len(u)):
