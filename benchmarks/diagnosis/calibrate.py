@@ -142,6 +142,14 @@ def calibrate(records: list, *, quantile: float = QUANTILE, landing: str = "heel
     }
 
 
+def merged(document: dict, result: dict, *, landing: str) -> dict:
+    """The thresholds file with ``result`` in the ``landing``'s place: heel-first at the top level,
+    another landing under ``landings``; every other landing's section is kept as it was."""
+    if landing == "heel":
+        return {**result, **({"landings": document["landings"]} if document.get("landings") else {})}
+    return {**document, "landings": {**(document.get("landings") or {}), landing: result}}
+
+
 def main(argv=None) -> int:
     parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("folders", nargs="+", metavar="folder",
@@ -169,8 +177,7 @@ def main(argv=None) -> int:
         result["provenance"]["regenerate"] = (
             "python -m benchmarks.diagnosis --subset forefoot_calibration --recalibrate --ranges development "
             "--out DIR && python -m benchmarks.diagnosis.calibrate DIR --landing forefoot --write")
-        document = yaml.safe_load(HOME.read_text())
-        result = {**document, "landings": {**(document.get("landings") or {}), args.landing: result}}
+    result = merged(yaml.safe_load(HOME.read_text()) or {}, result, landing=args.landing)
     text = ("# Diagnosis thresholds, derived from simulation (never tuned to the scored cases):\n"
             "# written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, \"Thresholds\".\n"
             + yaml.safe_dump(result, sort_keys=False))

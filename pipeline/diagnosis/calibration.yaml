@@ -1,16 +1,16 @@
 # Diagnosis thresholds, derived from simulation (never tuned to the scored cases):
 # written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, "Thresholds".
-reduction_threshold: 0.5809363321989564
+reduction_threshold: 0.5815731253494718
 reduction_thresholds:
-  viscera: 0.24165760134919997
-  heel_pad_bottoming: 0.24165760134919997
-  heel_pad_hysteresis: 0.3085544040722286
-  torque_onset: 0.24165760134919997
-  arm_mass: 0.24165760134919997
-  cubic_coupling: 0.24165760134919997
-  plate_dynamics: 0.7870168511937286
-  pair: 0.24165760134919997
-structure_threshold_percent: 1.4744123816258012
+  viscera: 0.22350850075866568
+  heel_pad_bottoming: 0.22350850075866568
+  heel_pad_hysteresis: 0.31951102127421976
+  torque_onset: 0.22350850075866568
+  arm_mass: 0.22350850075866568
+  cubic_coupling: 0.22350850075866568
+  plate_dynamics: 0.8508036358087563
+  pair: 0.22350850075866568
+structure_threshold_percent: 1.474652020691404
 provenance:
   suite: 'benchmarks/diagnosis/suite.yaml: calibration (null subjects: model-made
     with nuisance, cases.py; generator-made, generated.py)'
@@ -29,7 +29,7 @@ provenance:
     \ the suite's typical spread);\n    c: the distribution-free 95 % order statistic\
     \ of the studentised maximum max_X D_X / s_X over\n    the nulls, so that the\
     \ rule with every tau_X keeps a new null below all of them with\n    probability\
-    \ >= 95 %."
+    \ >= 95 %. One threshold per candidate of the ``landing`` (model.library.CANDIDATES)."
   kinds:
     'null':
       what: model-made (the model's own output with nuisance, cases.py)
@@ -37,29 +37,29 @@ provenance:
       seeds: 1000-1058
       order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
         0.050 (distribution-free), per statistic'
-      reduction_threshold: 0.5809363321989564
-      structure_threshold_percent: 1.1798041548245353
+      reduction_threshold: 0.5815731253494718
+      structure_threshold_percent: 1.1795586322381553
       reduction_thresholds:
-        viscera: 0.24165760134919997
-        heel_pad_bottoming: 0.24165760134919997
-        heel_pad_hysteresis: 0.3085544040722286
-        torque_onset: 0.24165760134919997
-        arm_mass: 0.24165760134919997
-        cubic_coupling: 0.24165760134919997
-        plate_dynamics: 0.7870168511937286
-        pair: 0.24165760134919997
+        viscera: 0.22350850075866568
+        heel_pad_bottoming: 0.22350850075866568
+        heel_pad_hysteresis: 0.31951102127421976
+        torque_onset: 0.22350850075866568
+        arm_mass: 0.22350850075866568
+        cubic_coupling: 0.22350850075866568
+        plate_dynamics: 0.8508036358087563
+        pair: 0.22350850075866568
       per_extension:
-        c: 3.9445413870327903
+        c: 3.7286172740753774
         scale:
-          viscera: 0.06126380170420331
-          heel_pad_bottoming: 0.06126380170420331
-          heel_pad_hysteresis: 0.07822313769772182
-          torque_onset: 0.06126380170420331
-          arm_mass: 0.06126380170420331
-          cubic_coupling: 0.06126380170420331
-          plate_dynamics: 0.19952049528012372
-          pair: 0.06126380170420331
-        floor: 0.06126380170420331
+          viscera: 0.059944071576531366
+          heel_pad_bottoming: 0.059944071576531366
+          heel_pad_hysteresis: 0.08569155742954393
+          torque_onset: 0.059944071576531366
+          arm_mass: 0.059944071576531366
+          cubic_coupling: 0.059944071576531366
+          plate_dynamics: 0.22818207750210528
+          pair: 0.059944071576531366
+        floor: 0.059944071576531366
         order_statistic: 'the 57-th smallest of 59: exceeded by a new null with probability
           0.050'
     generator_null:
@@ -69,29 +69,29 @@ provenance:
       seeds: 9000-9019
       order_statistic: 'the 20-th smallest of 20: a new null exceeds it with probability
         0.048 (distribution-free), per statistic'
-      reduction_threshold: 0.14670679090119632
-      structure_threshold_percent: 1.4744123816258012
+      reduction_threshold: 0.1413777300289052
+      structure_threshold_percent: 1.474652020691404
       reduction_thresholds:
-        viscera: 0.1624806116129386
-        heel_pad_bottoming: 0.10569247900465562
-        heel_pad_hysteresis: 0.1373670290416499
-        torque_onset: 0.10569247900465562
-        arm_mass: 0.10569247900465562
-        cubic_coupling: 0.10569247900465562
-        plate_dynamics: 0.10569247900465562
-        pair: 0.14831818762751037
+        viscera: 0.15925407406809108
+        heel_pad_bottoming: 0.10916441791108623
+        heel_pad_hysteresis: 0.14815059105399467
+        torque_onset: 0.10916441791108623
+        arm_mass: 0.10916441791108623
+        cubic_coupling: 0.10916441791108623
+        plate_dynamics: 0.10916441791108623
+        pair: 0.1271420220914898
       per_extension:
-        c: 2.357427851544243
+        c: 2.438573905441511
         scale:
-          viscera: 0.06892283532940574
-          heel_pad_bottoming: 0.04483381280806592
-          heel_pad_hysteresis: 0.0582698761922521
-          torque_onset: 0.04483381280806592
-          arm_mass: 0.04483381280806592
-          cubic_coupling: 0.04483381280806592
-          plate_dynamics: 0.04483381280806592
-          pair: 0.0629152606008086
-        floor: 0.04483381280806592
+          viscera: 0.06530623234863889
+          heel_pad_bottoming: 0.044765679509443324
+          heel_pad_hysteresis: 0.060752963329676724
+          torque_onset: 0.044765679509443324
+          arm_mass: 0.044765679509443324
+          cubic_coupling: 0.044765679509443324
+          plate_dynamics: 0.044765679509443324
+          pair: 0.05213785885585878
+        floor: 0.044765679509443324
         order_statistic: 'the 20-th smallest of 20: exceeded by a new null with probability
           0.048'
   decision_uses: reduction_thresholds (per extension; reduction_threshold is the pooled
@@ -101,556 +101,556 @@ provenance:
   null_values:
   - name: cal-null-r01
     seed: 1000
-    d_star: 0.0365886778324811
-    best_single: 0.0365886778324811
-    pair_excess: -0.11073775997185242
-    structure: 0.5661240543793409
+    d_star: 0.03155255457496198
+    best_single: 0.03155255457496198
+    pair_excess: -0.10704026021974089
+    structure: 0.5654886369935824
     kind: 'null'
   - name: cal-null-r02
     seed: 1001
-    d_star: 0.05114868595776878
-    best_single: 0.05114868595776878
-    pair_excess: -0.07938056759792578
-    structure: 0.3982880043842971
+    d_star: 0.052356014922013916
+    best_single: 0.052356014922013916
+    pair_excess: -0.08439309145842677
+    structure: 0.3989959827035996
     kind: 'null'
   - name: cal-null-r03
     seed: 1002
-    d_star: 0.06878133976018108
-    best_single: 0.04598370761581749
-    pair_excess: 0.06878133976018108
-    structure: 0.31078862967457477
+    d_star: 0.06165663112559816
+    best_single: 0.054718755825536536
+    pair_excess: 0.06165663112559816
+    structure: 0.31223966339151044
     kind: 'null'
   - name: cal-null-r04
     seed: 1003
-    d_star: 0.06125640958406031
-    best_single: 0.06125640958406031
-    pair_excess: 0.01219066376136535
-    structure: 0.4599214894718959
+    d_star: 0.05859654180110696
+    best_single: 0.05859654180110696
+    pair_excess: 0.013017445351400037
+    structure: 0.45928760662278567
     kind: 'null'
   - name: cal-null-r05
     seed: 1004
-    d_star: 0.060857365368864214
-    best_single: 0.060857365368864214
-    pair_excess: 0.04988181207751763
-    structure: 0.5256324792488292
+    d_star: 0.060930079161120254
+    best_single: 0.060930079161120254
+    pair_excess: 0.050369324718879116
+    structure: 0.525648331373552
     kind: 'null'
   - name: cal-null-r06
     seed: 1005
-    d_star: 0.21639122985824288
-    best_single: 0.21639122985824288
+    d_star: 0.22229703921399357
+    best_single: 0.22229703921399357
     pair_excess: 0.0
-    structure: 0.395802358269009
+    structure: 0.3973619142643356
     kind: 'null'
   - name: cal-null-r07
     seed: 1006
-    d_star: 0.18317247228670686
-    best_single: 0.18317247228670686
-    pair_excess: 0.0998823113454691
-    structure: 0.5914735146527133
+    d_star: 0.18166829324313227
+    best_single: 0.18166829324313227
+    pair_excess: 0.1012360778455319
+    structure: 0.5906157270263661
     kind: 'null'
   - name: cal-null-r08
     seed: 1007
-    d_star: 0.014106453339982283
-    best_single: 0.010749731457501133
-    pair_excess: 0.014106453339982283
-    structure: 0.42936667319680144
+    d_star: 0.012075023944357777
+    best_single: 0.010854498674767288
+    pair_excess: 0.012075023944357777
+    structure: 0.4292526671403306
     kind: 'null'
   - name: cal-null-r09
     seed: 1008
-    d_star: 0.23121004347480123
-    best_single: 0.23121004347480123
-    pair_excess: 0.045749587395249036
-    structure: 1.3554204047028418
+    d_star: 0.21554080094802208
+    best_single: 0.21554080094802208
+    pair_excess: -0.09524735116624583
+    structure: 1.355559641188961
     kind: 'null'
   - name: cal-null-r10
     seed: 1009
-    d_star: 0.350529479191068
-    best_single: 0.350529479191068
-    pair_excess: -0.032249029287570674
-    structure: 0.40320052156027103
+    d_star: 0.3510603410531239
+    best_single: 0.3510603410531239
+    pair_excess: -0.032612200162789096
+    structure: 0.403541640370621
     kind: 'null'
   - name: cal-null-r11
     seed: 1010
-    d_star: 0.23565497757967968
-    best_single: 0.23565497757967968
-    pair_excess: -0.005135620343184932
-    structure: 1.2055381272231924
+    d_star: 0.23256919360954187
+    best_single: 0.23256919360954187
+    pair_excess: -0.004764065880940582
+    structure: 1.2038198455551488
     kind: 'null'
   - name: cal-null-r12
     seed: 1011
-    d_star: 0.4768653354588026
-    best_single: 0.4768653354588026
-    pair_excess: -0.004108032202026712
-    structure: 0.358219627830044
+    d_star: 0.4772534940534623
+    best_single: 0.4772534940534623
+    pair_excess: -0.003154767918968293
+    structure: 0.3584211872496793
     kind: 'null'
   - name: cal-null-r13
     seed: 1012
-    d_star: 0.24275697899433857
-    best_single: 0.24275697899433857
-    pair_excess: -0.034245471472324485
-    structure: 0.5903598062557552
+    d_star: 0.24321118285544274
+    best_single: 0.24321118285544274
+    pair_excess: -0.04250530396069285
+    structure: 0.5909082073300865
     kind: 'null'
   - name: cal-null-r14
     seed: 1013
-    d_star: 0.2435473769198998
-    best_single: 0.2435473769198998
-    pair_excess: 0.012112465720505061
-    structure: 0.3025338205767421
+    d_star: 0.2440448657716041
+    best_single: 0.2440448657716041
+    pair_excess: -0.010240274731249444
+    structure: 0.30258213686641716
     kind: 'null'
   - name: cal-null-r15
     seed: 1014
-    d_star: 0.42614784041243825
-    best_single: 0.42614784041243825
-    pair_excess: 0.016801695895046875
-    structure: 0.7450869866630098
+    d_star: 0.4162002351135151
+    best_single: 0.4162002351135151
+    pair_excess: 0.025809210619935685
+    structure: 0.7415171999235292
     kind: 'null'
   - name: cal-null-r16
     seed: 1015
-    d_star: 0.061271193824346315
-    best_single: 0.061271193824346315
-    pair_excess: -0.06295095208001322
-    structure: 0.3910928276938092
+    d_star: 0.07379117086216369
+    best_single: 0.07379117086216369
+    pair_excess: -0.008779902297736841
+    structure: 0.39144082950046905
     kind: 'null'
   - name: cal-null-r17
     seed: 1016
-    d_star: 0.0768398841656216
-    best_single: 0.0768398841656216
-    pair_excess: -0.2034366421834758
-    structure: 0.24917931420836587
+    d_star: 0.07514134404777018
+    best_single: 0.07514134404777018
+    pair_excess: 0.0
+    structure: 0.24836684542838167
     kind: 'null'
   - name: cal-null-r18
     seed: 1017
-    d_star: 0.10942243910016669
-    best_single: 0.10942243910016669
-    pair_excess: 0.022133720331545814
-    structure: 0.8702685383111466
+    d_star: 0.10756013944823017
+    best_single: 0.10756013944823017
+    pair_excess: 0.052164494099868786
+    structure: 0.8701045726178309
     kind: 'null'
   - name: cal-null-r19
     seed: 1018
-    d_star: 0.09572981466873753
-    best_single: 0.09572981466873753
-    pair_excess: 0.0717370222715914
-    structure: 0.5888449676501406
+    d_star: 0.10206812735257975
+    best_single: 0.10206812735257975
+    pair_excess: 0.07973388096091572
+    structure: 0.5887351614398
     kind: 'null'
   - name: cal-null-r20
     seed: 1019
-    d_star: 0.0338773742080648
-    best_single: 0.0338773742080648
-    pair_excess: -0.07503319172915368
-    structure: 0.2334373425322753
+    d_star: 0.034677465716219213
+    best_single: 0.034677465716219213
+    pair_excess: -0.03182222494845788
+    structure: 0.2326707265346329
     kind: 'null'
   - name: cal-null-r21
     seed: 1020
-    d_star: 0.30473608953988385
-    best_single: 0.30473608953988385
-    pair_excess: 0.05730953267280425
-    structure: 0.9260911962342893
+    d_star: 0.3066882201897312
+    best_single: 0.3066882201897312
+    pair_excess: 0.05631461857445075
+    structure: 0.928730225349158
     kind: 'null'
   - name: cal-null-r22
     seed: 1021
-    d_star: 0.09248080940535697
-    best_single: 0.09248080940535697
-    pair_excess: -0.16698811418271708
-    structure: 0.873387320513003
+    d_star: 0.08692904892939357
+    best_single: 0.08692904892939357
+    pair_excess: -0.16086193300427476
+    structure: 0.8742874875997065
     kind: 'null'
   - name: cal-null-r23
     seed: 1022
-    d_star: 0.043548013212038716
-    best_single: 0.043548013212038716
-    pair_excess: 0.017784793784835107
-    structure: 0.3401735046235782
+    d_star: 0.04416270117016996
+    best_single: 0.04416270117016996
+    pair_excess: 0.015617685925259694
+    structure: 0.3403879139186297
     kind: 'null'
   - name: cal-null-r24
     seed: 1023
     d_star: 0.0
-    best_single: -0.025444941153893286
-    pair_excess: -0.01462535311368085
-    structure: 0.5108798467584305
+    best_single: -0.021821555398388037
+    pair_excess: -0.044169639905142555
+    structure: 0.5124155253890541
     kind: 'null'
   - name: cal-null-r25
     seed: 1024
-    d_star: 0.03683905467558768
-    best_single: 0.03683905467558768
-    pair_excess: -0.1968715605857787
-    structure: 0.27932501487539174
+    d_star: 0.03787494593050422
+    best_single: 0.03787494593050422
+    pair_excess: -0.1960298599679292
+    structure: 0.27962790118579023
     kind: 'null'
   - name: cal-null-r26
     seed: 1025
-    d_star: 0.158612046045994
-    best_single: 0.158612046045994
-    pair_excess: 0.049070150468892626
-    structure: 0.6109631397653239
+    d_star: 0.17391637939796234
+    best_single: 0.17391637939796234
+    pair_excess: 0.024962060517089157
+    structure: 0.6111482717315833
     kind: 'null'
   - name: cal-null-r27
     seed: 1026
-    d_star: 0.1535050223537534
-    best_single: 0.1535050223537534
-    pair_excess: -0.1498335445006802
-    structure: 0.326253051288788
+    d_star: 0.1515551496258093
+    best_single: 0.1515551496258093
+    pair_excess: -0.16410869109747994
+    structure: 0.3263087195245696
     kind: 'null'
   - name: cal-null-r28
     seed: 1027
-    d_star: 0.44874442680125703
-    best_single: 0.13600747309378414
-    pair_excess: 0.44874442680125703
-    structure: 0.5959270170453908
+    d_star: 0.41379120185839147
+    best_single: 0.41379120185839147
+    pair_excess: 0.17089516758652412
+    structure: 0.5958746951821021
     kind: 'null'
   - name: cal-null-r29
     seed: 1028
-    d_star: 0.5809363321989564
-    best_single: 0.5809363321989564
-    pair_excess: -0.08322924542696597
-    structure: 0.5527723436727289
+    d_star: 0.5815731253494718
+    best_single: 0.5815731253494718
+    pair_excess: -0.08389852799414566
+    structure: 0.5530682648145676
     kind: 'null'
   - name: cal-null-r30
     seed: 1029
-    d_star: 0.5537736814187693
-    best_single: 0.5537736814187693
-    pair_excess: -0.0029588585562853043
-    structure: 0.4479889883129834
+    d_star: 0.5527523101155887
+    best_single: 0.5527523101155887
+    pair_excess: -0.0034020374369236883
+    structure: 0.4479314180835309
     kind: 'null'
   - name: cal-null-r31
     seed: 1030
-    d_star: 0.018764730227691206
-    best_single: 0.018764730227691206
-    pair_excess: -0.008936948578523563
-    structure: 0.41663200411144297
+    d_star: 0.025713867077515995
+    best_single: 0.025713867077515995
+    pair_excess: -0.012847750681704295
+    structure: 0.418058532233141
     kind: 'null'
   - name: cal-null-r32
     seed: 1031
-    d_star: 0.7007485534190004
-    best_single: 0.7007485534190004
-    pair_excess: -0.2065654346271507
-    structure: 1.0292115370946264
+    d_star: 0.702749740600886
+    best_single: 0.702749740600886
+    pair_excess: -0.20036736706641733
+    structure: 1.029556856591773
     kind: 'null'
   - name: cal-null-r33
     seed: 1032
-    d_star: 0.0020536357963473195
-    best_single: 0.0020536357963473195
-    pair_excess: -0.013853646537122954
-    structure: 0.9606291614940324
+    d_star: 0.0034484119177317085
+    best_single: 0.0034484119177317085
+    pair_excess: -0.014662605901879178
+    structure: 0.9615667146813671
     kind: 'null'
   - name: cal-null-r34
     seed: 1033
-    d_star: 0.14901409087003492
-    best_single: 0.14901409087003492
-    pair_excess: 0.08539075997839474
-    structure: 0.3885273034939821
+    d_star: 0.14970818488553705
+    best_single: 0.14970818488553705
+    pair_excess: 0.08426912104728046
+    structure: 0.3882911861081913
     kind: 'null'
   - name: cal-null-r35
     seed: 1034
-    d_star: 0.07595676309552613
-    best_single: 0.07595676309552613
-    pair_excess: -0.03789667935313823
-    structure: 0.36712378539383156
+    d_star: 0.07737171475045901
+    best_single: 0.07737171475045901
+    pair_excess: -0.03613814141146254
+    structure: 0.3677145640522489
     kind: 'null'
   - name: cal-null-r36
     seed: 1035
-    d_star: 0.17387990079140325
-    best_single: 0.17387990079140325
-    pair_excess: -0.2089888499025906
-    structure: 0.46924679765798594
+    d_star: 0.1733443376663918
+    best_single: 0.1733443376663918
+    pair_excess: -0.20978512309013253
+    structure: 0.46862915853964543
     kind: 'null'
   - name: cal-null-r37
     seed: 1036
-    d_star: 0.08454324915528677
-    best_single: 0.017135968197906526
-    pair_excess: 0.08454324915528677
-    structure: 0.49702033423415537
+    d_star: 0.08738582130432482
+    best_single: 0.014387076793543119
+    pair_excess: 0.08738582130432482
+    structure: 0.496576774151942
     kind: 'null'
   - name: cal-null-r38
     seed: 1037
-    d_star: 0.7870168511937286
-    best_single: 0.7870168511937286
-    pair_excess: 0.0012300394259804337
-    structure: 1.1798041548245353
+    d_star: 0.7850875189330373
+    best_single: 0.7850875189330373
+    pair_excess: 0.0036748966793611615
+    structure: 1.1795586322381553
     kind: 'null'
   - name: cal-null-r39
     seed: 1038
-    d_star: 0.1678309470854462
-    best_single: 0.1678309470854462
-    pair_excess: 0.0050927427582435625
-    structure: 0.27130996557417275
+    d_star: 0.1668945871055204
+    best_single: 0.1668945871055204
+    pair_excess: 0.003422570062247776
+    structure: 0.27088190795455047
     kind: 'null'
   - name: cal-null-r40
     seed: 1039
-    d_star: 0.03875849004855747
-    best_single: 0.03875849004855747
-    pair_excess: -0.07628880480805
-    structure: 0.6346507989414865
+    d_star: 0.03985396745138148
+    best_single: 0.03985396745138148
+    pair_excess: -0.07595003840209424
+    structure: 0.6358269257682984
     kind: 'null'
   - name: cal-null-r41
     seed: 1040
-    d_star: 0.4315654028094422
-    best_single: 0.4315654028094422
-    pair_excess: 0.05702422044095368
-    structure: 0.58531984347549
+    d_star: 0.43134092813677205
+    best_single: 0.43134092813677205
+    pair_excess: 0.05700482563919007
+    structure: 0.5851042035219745
     kind: 'null'
   - name: cal-null-r42
     seed: 1041
-    d_star: 0.10435490481578036
-    best_single: 0.10435490481578036
-    pair_excess: 0.050896387219062866
-    structure: 0.24229003750130973
+    d_star: 0.10749791123659536
+    best_single: 0.10749791123659536
+    pair_excess: 0.049039643814053124
+    structure: 0.2424338810799957
     kind: 'null'
   - name: cal-null-r43
     seed: 1042
-    d_star: 0.52748598310374
-    best_single: 0.52748598310374
-    pair_excess: -0.0019083348157111768
-    structure: 0.7229709828588385
+    d_star: 0.5197335728618839
+    best_single: 0.5197335728618839
+    pair_excess: 0.006531681228596264
+    structure: 0.7233056738121224
     kind: 'null'
   - name: cal-null-r44
     seed: 1043
-    d_star: 0.041185333870006
-    best_single: 0.041185333870006
-    pair_excess: 0.008707102328182947
-    structure: 0.47058636287482675
+    d_star: 0.03561177986836028
+    best_single: 0.03561177986836028
+    pair_excess: 0.0105923605413496
+    structure: 0.46809581953187185
     kind: 'null'
   - name: cal-null-r45
     seed: 1044
-    d_star: 0.19020340669085534
-    best_single: 0.19020340669085534
-    pair_excess: 0.02076635778538638
-    structure: 0.9410278918427117
+    d_star: 0.18700829000042185
+    best_single: 0.18700829000042185
+    pair_excess: 0.03261974688010283
+    structure: 0.9421268832322242
     kind: 'null'
   - name: cal-null-r46
     seed: 1045
-    d_star: 0.1326327334785523
-    best_single: 0.1326327334785523
-    pair_excess: -0.08929281253842958
-    structure: 0.488574575242603
+    d_star: 0.13224411607046505
+    best_single: 0.13224411607046505
+    pair_excess: -0.0888807810823623
+    structure: 0.48870936771157475
     kind: 'null'
   - name: cal-null-r47
     seed: 1046
-    d_star: 0.07737454549624967
-    best_single: 0.07737454549624967
-    pair_excess: -0.021792836938876792
-    structure: 0.5130757200995515
+    d_star: 0.0781098289733082
+    best_single: 0.0781098289733082
+    pair_excess: -0.02739570095055499
+    structure: 0.5108935487170053
     kind: 'null'
   - name: cal-null-r48
     seed: 1047
-    d_star: 0.24883811071873885
-    best_single: 0.24883811071873885
-    pair_excess: -0.005465425251738321
-    structure: 1.0366686152580746
+    d_star: 0.24350467139792564
+    best_single: 0.24350467139792564
+    pair_excess: 0.0018308793398023049
+    structure: 1.0381788185354663
     kind: 'null'
   - name: cal-null-r49
     seed: 1048
-    d_star: 0.5715966445590065
-    best_single: 0.5715966445590065
-    pair_excess: 0.0028307829789360195
-    structure: 0.5745995375793083
+    d_star: 0.5766418366330776
+    best_single: 0.5766418366330776
+    pair_excess: -0.008163308848452622
+    structure: 0.5734562224068515
     kind: 'null'
   - name: cal-null-r50
     seed: 1049
-    d_star: 0.12611037649684043
-    best_single: 0.12611037649684043
-    pair_excess: 0.07002721209423457
-    structure: 0.17554071417629502
+    d_star: 0.10531858871468591
+    best_single: 0.10531858871468591
+    pair_excess: 0.07363796350204466
+    structure: 0.17295280373067737
     kind: 'null'
   - name: cal-null-r51
     seed: 1050
-    d_star: 0.3659515107907366
-    best_single: 0.3659515107907366
-    pair_excess: 0.03728366030293728
-    structure: 0.7675193137859894
+    d_star: 0.42609921681630536
+    best_single: 0.42609921681630536
+    pair_excess: -0.024495548752772267
+    structure: 0.7672438644758727
     kind: 'null'
   - name: cal-null-r52
     seed: 1051
     d_star: 0.0
-    best_single: -0.003762747583605286
-    pair_excess: -0.028734737436105773
-    structure: 0.26971178578537236
+    best_single: -0.006879265552367286
+    pair_excess: -0.029020012390394534
+    structure: 0.2688148080653825
     kind: 'null'
   - name: cal-null-r53
     seed: 1052
-    d_star: 0.0
-    best_single: -0.04606754517598621
-    pair_excess: -0.042617475895711854
-    structure: 0.20295283370889397
+    d_star: 0.024466369782913833
+    best_single: -0.005760010683619976
+    pair_excess: 0.024466369782913833
+    structure: 0.2016783732455384
     kind: 'null'
   - name: cal-null-r54
     seed: 1053
     d_star: 0.0
-    best_single: -0.0054900532028014926
-    pair_excess: -0.03512261949061091
-    structure: 0.7516690347108566
+    best_single: -0.004200023600717362
+    pair_excess: -0.03534348974124679
+    structure: 0.7524520178560661
     kind: 'null'
   - name: cal-null-r55
     seed: 1054
-    d_star: 0.13532611887117207
-    best_single: 0.13532611887117207
-    pair_excess: 0.02715525584909939
-    structure: 0.18950299746454025
+    d_star: 0.13563751729303541
+    best_single: 0.13563751729303541
+    pair_excess: 0.024715450438633768
+    structure: 0.18922183601646947
     kind: 'null'
   - name: cal-null-r56
     seed: 1055
-    d_star: 0.04857733136380815
-    best_single: 0.04857733136380815
-    pair_excess: 0.0034458193163849904
-    structure: 0.2510462484025877
+    d_star: 0.04852740974103076
+    best_single: 0.04852740974103076
+    pair_excess: 0.0008656214608410151
+    structure: 0.25110983171186047
     kind: 'null'
   - name: cal-null-r57
     seed: 1056
-    d_star: 0.013522766026148436
-    best_single: 0.013522766026148436
-    pair_excess: -0.03703083837389698
-    structure: 0.4540860183798225
+    d_star: 0.012961208246845435
+    best_single: 0.012961208246845435
+    pair_excess: -0.03308132089790805
+    structure: 0.4539436720255375
     kind: 'null'
   - name: cal-null-r58
     seed: 1057
-    d_star: 0.06655219178574978
-    best_single: 0.06655219178574978
-    pair_excess: 0.036480910382425624
-    structure: 0.46576695194728335
+    d_star: 0.06626000933125609
+    best_single: 0.06626000933125609
+    pair_excess: 0.03728891500080522
+    structure: 0.4657003501575031
     kind: 'null'
   - name: cal-null-r59
     seed: 1058
-    d_star: 0.10661560152440053
-    best_single: 0.10661560152440053
-    pair_excess: -0.1580201729285785
-    structure: 0.4839752875554591
+    d_star: 0.10907457684461919
+    best_single: 0.10907457684461919
+    pair_excess: -0.19258268894714858
+    structure: 0.483458275770114
     kind: 'null'
   - name: cal-gnull-r01
     seed: 9000
-    d_star: 0.10569247900465562
-    best_single: 0.10569247900465562
-    pair_excess: 0.0035885496872534173
-    structure: 0.9912482695739838
+    d_star: 0.044848536477865686
+    best_single: 0.044848536477865686
+    pair_excess: -0.42115965981030223
+    structure: 0.9120807850958181
     kind: generator_null
   - name: cal-gnull-r02
     seed: 9001
-    d_star: 0.06623446811570977
-    best_single: 0.06623446811570977
-    pair_excess: 0.04209916067514996
-    structure: 1.1573792243205268
+    d_star: 0.06636470053683097
+    best_single: 0.06636470053683097
+    pair_excess: 0.037828586589051416
+    structure: 1.1529965508361006
     kind: generator_null
   - name: cal-gnull-r03
     seed: 9002
-    d_star: 0.0502022483942286
-    best_single: 0.0502022483942286
-    pair_excess: 0.04368931683890798
-    structure: 1.152853307556614
+    d_star: 0.05888238426062531
+    best_single: 0.05888238426062531
+    pair_excess: 0.020463290611582807
+    structure: 1.132861579420824
     kind: generator_null
   - name: cal-gnull-r04
     seed: 9003
-    d_star: 0.08088426497594081
-    best_single: 0.08088426497594081
-    pair_excess: 0.06667953490653944
-    structure: 1.1128584139957773
+    d_star: 0.05610891349870062
+    best_single: 0.05610891349870062
+    pair_excess: 0.03953895767001281
+    structure: 1.1346988441386348
     kind: generator_null
   - name: cal-gnull-r05
     seed: 9004
-    d_star: 0.05561501221776621
-    best_single: 0.05561501221776621
-    pair_excess: 0.004957469606352127
-    structure: 1.0389173134399592
+    d_star: 0.05707305299592269
+    best_single: 0.05707305299592269
+    pair_excess: 0.009150274011516357
+    structure: 1.0402511804836796
     kind: generator_null
   - name: cal-gnull-r06
     seed: 9005
-    d_star: 0.04052715140007923
-    best_single: 0.01923260366032753
-    pair_excess: 0.04052715140007923
-    structure: 0.8107699619843005
+    d_star: 0.049454235571626426
+    best_single: 0.015664412805190153
+    pair_excess: 0.049454235571626426
+    structure: 0.8094660088809333
     kind: generator_null
   - name: cal-gnull-r07
     seed: 9006
-    d_star: 0.04230181591115678
-    best_single: 0.04230181591115678
-    pair_excess: -0.008289719152211994
-    structure: 1.053874336843073
+    d_star: 0.04468282254102096
+    best_single: 0.04468282254102096
+    pair_excess: -0.006071751727403374
+    structure: 1.063524166212591
     kind: generator_null
   - name: cal-gnull-r08
     seed: 9007
-    d_star: 0.06697450093294055
-    best_single: 0.06697450093294055
-    pair_excess: -0.0117245822189882
-    structure: 1.4744123816258012
+    d_star: 0.06829017743750476
+    best_single: 0.06829017743750476
+    pair_excess: 2.7407680951885283e-05
+    structure: 1.474652020691404
     kind: generator_null
   - name: cal-gnull-r09
     seed: 9008
-    d_star: 0.07796914935462107
-    best_single: 0.04034131496737314
-    pair_excess: 0.07796914935462107
-    structure: 0.9227539914298517
+    d_star: 0.04383123691655255
+    best_single: 0.04383123691655255
+    pair_excess: 0.01819540727149982
+    structure: 0.9247960412622205
     kind: generator_null
   - name: cal-gnull-r10
     seed: 9009
-    d_star: 0.12279358803543561
-    best_single: 0.12279358803543561
-    pair_excess: 0.06668943513810666
-    structure: 1.1265438603125926
+    d_star: 0.12115666568567429
+    best_single: 0.12115666568567429
+    pair_excess: 0.06995533053853165
+    structure: 1.124841409004918
     kind: generator_null
   - name: cal-gnull-r11
     seed: 9010
-    d_star: 0.14670679090119632
-    best_single: 0.14670679090119632
-    pair_excess: 0.04886836516804538
-    structure: 1.054207433254203
+    d_star: 0.1413777300289052
+    best_single: 0.1413777300289052
+    pair_excess: 0.05101907379707926
+    structure: 1.0495448173218953
     kind: generator_null
   - name: cal-gnull-r12
     seed: 9011
-    d_star: 0.03620078411623873
-    best_single: 0.0318070093320979
-    pair_excess: 0.03620078411623873
-    structure: 0.9665874653206754
+    d_star: 0.03800643820631633
+    best_single: 0.028837488805735223
+    pair_excess: 0.03800643820631633
+    structure: 0.964527130772754
     kind: generator_null
   - name: cal-gnull-r13
     seed: 9012
-    d_star: 0.09534755298502096
-    best_single: 0.09534755298502096
-    pair_excess: 0.01382228852240952
-    structure: 1.1060010237273195
+    d_star: 0.09854425812483436
+    best_single: 0.09854425812483436
+    pair_excess: 0.015623574948030239
+    structure: 1.1086520266232234
     kind: generator_null
   - name: cal-gnull-r14
     seed: 9013
-    d_star: 0.12376565128223971
-    best_single: 0.12376565128223971
-    pair_excess: 0.06166050249889832
-    structure: 1.4068386166943343
+    d_star: 0.13280472117256858
+    best_single: 0.13280472117256858
+    pair_excess: 0.0488330909460285
+    structure: 1.4048561763701106
     kind: generator_null
   - name: cal-gnull-r15
     seed: 9014
-    d_star: 0.04357255935299631
-    best_single: 0.04357255935299631
-    pair_excess: 0.027550148112521433
-    structure: 1.4318553843492146
+    d_star: 0.04971669086677877
+    best_single: 0.04127950466560548
+    pair_excess: 0.04971669086677877
+    structure: 1.4291991735591651
     kind: generator_null
   - name: cal-gnull-r16
     seed: 9015
-    d_star: 0.060531627081116035
-    best_single: 0.05411745663854772
-    pair_excess: 0.060531627081116035
-    structure: 1.045644697892013
+    d_star: 0.05593875735637954
+    best_single: 0.05593875735637954
+    pair_excess: 0.055852799978364565
+    structure: 1.0452526006851266
     kind: generator_null
   - name: cal-gnull-r17
     seed: 9016
-    d_star: 0.09707918628589784
-    best_single: 0.07476783851880131
-    pair_excess: 0.09707918628589784
-    structure: 1.0754704438315725
+    d_star: 0.09777197479208022
+    best_single: 0.07646728540116288
+    pair_excess: 0.09777197479208022
+    structure: 1.0786048326645603
     kind: generator_null
   - name: cal-gnull-r18
     seed: 9017
-    d_star: 0.09500893484272688
-    best_single: 0.09500893484272688
-    pair_excess: 0.024883956541883245
-    structure: 1.010786163192218
+    d_star: 0.10916441791108622
+    best_single: 0.10916441791108622
+    pair_excess: 0.021978243780352402
+    structure: 1.0141392444294839
     kind: generator_null
   - name: cal-gnull-r19
     seed: 9018
-    d_star: 0.08857370138186371
-    best_single: 0.08857370138186371
-    pair_excess: 0.05344506267970828
-    structure: 1.1253080307902272
+    d_star: 0.08718926833547547
+    best_single: 0.08718926833547547
+    pair_excess: 0.05549421403219734
+    structure: 1.1252208247526223
     kind: generator_null
   - name: cal-gnull-r20
     seed: 9019
-    d_star: 0.07066492391058543
-    best_single: 0.026050065693213553
-    pair_excess: 0.07066492391058543
-    structure: 1.0803811768507257
+    d_star: 0.06580936822427919
+    best_single: 0.025693427105420885
+    pair_excess: 0.06580936822427919
+    structure: 1.0773120063827548
     kind: generator_null
 landings:
   forefoot:
