@@ -28,6 +28,10 @@ STATUS_MESSAGES = {1: "integration failed: step size underflow",
                    3: "integration failed: non-finite state (NaN/inf)",
                    4: "integration failed: mass matrix not positive definite"}
 
+# A replayed step whose error estimate exceeds this many tolerances ends the replay (the set is
+# integrated with steps of its own instead): see REPLAY_ERROR_LIMIT's measurement in docs/fit.md.
+REPLAY_ERROR_LIMIT = 10.0
+
 # Dormand-Prince 5(4) tableau
 C2, C3, C4, C5 = 1 / 5, 3 / 10, 4 / 5, 8 / 9
 A21 = 1 / 5
@@ -81,6 +85,18 @@ def _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work):
     for i in range(n):
         y_new[i] = y[i] + h * (B1 * k1[i] + B3 * k3[i] + B4 * k4[i] + B5 * k5[i] + B6 * k6[i])
     return derivatives(t + h, y_new, model, work, k7)
+
+
+@njit(cache=True, inline="always")
+def _error_norm(h, y, y_new, k1, k3, k4, k5, k6, k7, rtol, atol):
+    """RMS of the step's local error estimate (5th minus 4th order), scaled by atol + rtol |y|."""
+    n = y.shape[0]
+    total = 0.0
+    for i in range(n):
+        scale = atol + rtol * max(abs(y[i]), abs(y_new[i]))
+        e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]) / scale
+        total += e * e
+    return math.sqrt(total / n)
 
 
 @njit(cache=True, inline="always")
@@ -144,12 +160,7 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
         steps += 1
         h = min(h, max_step_s, t_end - t)
         spd = _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work)
-        total = 0.0
-        for i in range(n):
-            scale = atol + rtol * max(abs(y[i]), abs(y_new[i]))
-            e = h * (E1 * k1[i] + E3 * k3[i] + E4 * k4[i] + E5 * k5[i] + E6 * k6[i] + E7 * k7[i]) / scale
-            total += e * e
-        error = math.sqrt(total / n)
+        error = _error_norm(h, y, y_new, k1, k3, k4, k5, k6, k7, rtol, atol)
         if not math.isfinite(error) or not spd:
             h *= 0.25                              # retry smaller; persistent trouble ends below
             if h < h_min:
@@ -176,40 +187,55 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
 
 
 @njit(cache=True, nogil=True)
-def replay(model, y0, t_out, step_sizes):
-    """Integrate with the given step sizes, in order and without error control; the same
+def replay(model, y0, t_out, step_sizes, rtol, atol, error_limit):
+    """Integrate with the given step sizes, in order and without step control; the same
     outputs as ``integrate``. A parameter set replayed on another set's accepted steps
     moves with its parameters continuously, so finite differences across nearby sets
     see the parameters only, never a change of step sequence (internal numerical
     differentiation, Bock 1981); replayed on its own steps a set reproduces ``integrate``
-    exactly. Status 3 (non-finite state) or 4 (mass matrix) ends it early."""
+    exactly. Each step's error estimate is still computed: one above ``error_limit``
+    (in units of the tolerance, as ``integrate``'s acceptance test) means the steps do not
+    suit this set and ends the replay with status 5. Status 3 (non-finite state) or 4
+    (mass matrix) ends it too. Returns (y_out, status, steps, output_max, largest error)."""
     n = y0.shape[0]
     n_out = t_out.shape[0]
     (work, k1, k2, k3, k4, k5, k6, k7, stage, y_new, y, y_out, output_max,
      pos0, vel0, ok) = _start(model, y0, t_out)
     if not ok:
-        return y_out, 4, 0, output_max
+        return y_out, 4, 0, output_max, 0.0
     t = t_out[0]
     next_out = 1
     status = 0
     steps = 0
+    largest = 0.0
     for h in step_sizes:
         steps += 1
         if not _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work):
             status = 4
             break
-        finite = True
-        for i in range(n):
-            if not math.isfinite(y_new[i]):
-                finite = False
-        if not finite:
+        error = _error_norm(h, y, y_new, k1, k3, k4, k5, k6, k7, rtol, atol)
+        if not math.isfinite(error):
             status = 3
+            break
+        largest = max(largest, error)
+        if error > error_limit:
+            status = 5
             break
         next_out = _accept(t, h, y, y_new, k1, k7, t_out, y_out, next_out, output_max, model, work, pos0, vel0)
         t += h
     if status == 0 and next_out < n_out:
         status = 2                                  # the steps end before the last output time
-    return y_out, status, steps, output_max
+    return y_out, status, steps, output_max, largest
+
+
+@njit(cache=True, nogil=True)
+def replay_or_integrate(model, y0, t_out, step_sizes, rtol, atol, max_step_s, max_steps):
+    """``replay`` on ``step_sizes``; where those steps do not suit the set (status 5), or it
+    fails on them, ``integrate`` with adaptive steps of its own. Returns what ``integrate`` does."""
+    y_out, status, steps, output_max, _ = replay(model, y0, t_out, step_sizes, rtol, atol, REPLAY_ERROR_LIMIT)
+    if status != 0:
+        return integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps)
+    return y_out, status, steps, output_max, step_sizes.copy()
 
 
 @njit(cache=True, inline="always")
@@ -221,7 +247,7 @@ def _one_set(models, s):
 
 @njit(cache=True, nogil=True)
 def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, replay_steps, replay_counts):
-    """``integrate`` (or ``replay`` on the first replay_counts[s] entries of
+    """``integrate`` (or ``replay_or_integrate`` on the first replay_counts[s] entries of
     replay_steps[s], where that count is positive) then ``observe`` for a tuple
     of stacked model arrays (leading axis = parameter set); replay_steps may
     have no rows when no set replays. Returns the accepted steps of every set,
@@ -246,8 +272,8 @@ def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, repla
     for s in range(n_sets):
         model = _one_set(models, s)
         if replay_counts.shape[0] > 0 and replay_counts[s] > 0:
-            sizes = replay_steps[s, :replay_counts[s]]
-            result, code, count, highest = replay(model, y0s[s], t_out, sizes)
+            result, code, count, highest, sizes = replay_or_integrate(
+                model, y0s[s], t_out, replay_steps[s, :replay_counts[s]], rtol, atol, max_step_s, max_steps)
         else:
             result, code, count, highest, sizes = integrate(model, y0s[s], t_out, rtol, atol, max_step_s,
                                                             max_steps)

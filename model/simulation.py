@@ -17,7 +17,7 @@ import numpy as np
 
 from model._kernel_cache import announce_compile
 from model.errors import ParameterError
-from model.integrator import STATUS_MESSAGES, integrate, integrate_batch, replay
+from model.integrator import STATUS_MESSAGES, integrate, integrate_batch, replay_or_integrate
 from model.observables import observe
 from model.packed import PackedModel, pack
 from model.parameters import ModelParameters, parse_parameters
@@ -151,8 +151,9 @@ def simulate(params, /, *, variant: str = "wobbling", duration_s: float = 0.1,
     a touchdown state in the layout of the file's ``initial:`` block, used
     instead of it (per-trial touchdowns need no separate parameter files);
     replay_steps: step sizes [s] (another result's ``step_sizes``) to integrate
-    with, in order and without error control, instead of adaptive steps (for
-    finite differences, see model.integrator.replay).
+    with, in order and without step control, instead of adaptive steps (for
+    finite differences; where they do not suit this set, it takes steps of its
+    own: model.integrator.replay_or_integrate).
     """
     params = _as_parameters(params, initial)
     t_out = _output_times(duration_s, output_rate_hz)
@@ -162,9 +163,10 @@ def simulate(params, /, *, variant: str = "wobbling", duration_s: float = 0.1,
         y_out, status, steps, output_max, sizes = integrate(packed.arrays, packed.y0, t_out, float(rtol),
                                                             float(atol), float(max_step_s), int(max_steps))
     else:
-        sizes = _replay_sizes(replay_steps, t_out)
-        announce_compile(replay)
-        y_out, status, steps, output_max = replay(packed.arrays, packed.y0, t_out, sizes)
+        announce_compile(replay_or_integrate)
+        y_out, status, steps, output_max, sizes = replay_or_integrate(
+            packed.arrays, packed.y0, t_out, _replay_sizes(replay_steps, t_out), float(rtol), float(atol),
+            float(max_step_s), int(max_steps))
     return SimulationResult(packed, params, variant, t_out, y_out, int(status), int(steps), output_max,
                             step_sizes=sizes)
 

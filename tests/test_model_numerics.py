@@ -347,6 +347,30 @@ def test_a_difference_quotient_on_the_base_steps_is_the_derivative(address, fiel
     assert np.abs(replayed - exact).max() < 0.05 * scale
 
 
+def test_steps_that_do_not_suit_a_set_give_way_to_its_own():
+    """A replayed step whose error estimate is more than REPLAY_ERROR_LIMIT tolerances ends
+    the replay, and the set is integrated with adaptive steps of its own: 1 ms steps
+    through the impact (the adaptive run takes 20-50 us there) come back as the adaptive
+    landing, bit for bit, flagged by nothing."""
+    import math
+
+    from model.integrator import REPLAY_ERROR_LIMIT, replay
+    from model.packed import pack
+    from model.simulation import _output_times
+
+    seed = parse_parameters(seed_mapping())
+    coarse = np.full(100, 1e-3)
+    packed = pack(seed)
+    *_, largest = replay(packed.arrays, packed.y0, _output_times(0.1, 1200.0), coarse, DEFAULT_RTOL, DEFAULT_ATOL,
+                         math.inf)
+    assert largest > 10 * REPLAY_ERROR_LIMIT
+    adaptive = simulate(seed)
+    for result in (simulate(seed, replay_steps=coarse), simulate_batch([seed], replay_steps=[coarse])[0]):
+        assert result.ok
+        np.testing.assert_array_equal(result.states, adaptive.states)
+        np.testing.assert_array_equal(result.step_sizes, adaptive.step_sizes)
+
+
 def test_replay_steps_that_do_not_span_the_landing_are_refused():
     seed = parse_parameters(seed_mapping())
     with pytest.raises(ParameterError, match="replay_steps"):
