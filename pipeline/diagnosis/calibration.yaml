@@ -1,16 +1,16 @@
 # Diagnosis thresholds, derived from simulation (never tuned to the scored cases):
 # written by python -m benchmarks.diagnosis.calibrate; docs/diagnosis.md, "Thresholds".
-reduction_threshold: 0.5815731253494718
+reduction_threshold: 0.581665658798284
 reduction_thresholds:
   viscera: 0.22350850075866568
   heel_pad_bottoming: 0.22350850075866568
-  heel_pad_hysteresis: 0.31951102127421976
+  heel_pad_hysteresis: 0.3148793559581779
   torque_onset: 0.22350850075866568
   arm_mass: 0.22350850075866568
   cubic_coupling: 0.22350850075866568
-  plate_dynamics: 0.8508036358087563
+  plate_dynamics: 0.8382440902077646
   pair: 0.22350850075866568
-structure_threshold_percent: 1.474652020691404
+structure_threshold_percent: 1.4746520206913905
 provenance:
   suite: 'benchmarks/diagnosis/suite.yaml: calibration (null subjects: model-made
     with nuisance, cases.py; generator-made, generated.py)'
@@ -37,29 +37,29 @@ provenance:
       seeds: 1000-1058
       order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
         0.050 (distribution-free), per statistic'
-      reduction_threshold: 0.5815731253494718
+      reduction_threshold: 0.581665658798284
       structure_threshold_percent: 1.1795586322381553
       reduction_thresholds:
         viscera: 0.22350850075866568
         heel_pad_bottoming: 0.22350850075866568
-        heel_pad_hysteresis: 0.31951102127421976
+        heel_pad_hysteresis: 0.3148793559581779
         torque_onset: 0.22350850075866568
         arm_mass: 0.22350850075866568
         cubic_coupling: 0.22350850075866568
-        plate_dynamics: 0.8508036358087563
+        plate_dynamics: 0.8382440902077646
         pair: 0.22350850075866568
       per_extension:
-        c: 3.7286172740753774
+        c: 3.6745668465306336
         scale:
-          viscera: 0.059944071576531366
-          heel_pad_bottoming: 0.059944071576531366
+          viscera: 0.060825808889472976
+          heel_pad_bottoming: 0.060825808889472976
           heel_pad_hysteresis: 0.08569155742954393
-          torque_onset: 0.059944071576531366
-          arm_mass: 0.059944071576531366
-          cubic_coupling: 0.059944071576531366
-          plate_dynamics: 0.22818207750210528
-          pair: 0.059944071576531366
-        floor: 0.059944071576531366
+          torque_onset: 0.060825808889472976
+          arm_mass: 0.060825808889472976
+          cubic_coupling: 0.060825808889472976
+          plate_dynamics: 0.22812051738811018
+          pair: 0.060825808889472976
+        floor: 0.060825808889472976
         order_statistic: 'the 57-th smallest of 59: exceeded by a new null with probability
           0.050'
     generator_null:
@@ -69,29 +69,29 @@ provenance:
       seeds: 9000-9019
       order_statistic: 'the 20-th smallest of 20: a new null exceeds it with probability
         0.048 (distribution-free), per statistic'
-      reduction_threshold: 0.1413777300289052
-      structure_threshold_percent: 1.474652020691404
+      reduction_threshold: 0.1413777300275385
+      structure_threshold_percent: 1.4746520206913905
       reduction_thresholds:
-        viscera: 0.15925407406809108
-        heel_pad_bottoming: 0.10916441791108623
-        heel_pad_hysteresis: 0.14815059105399467
-        torque_onset: 0.10916441791108623
-        arm_mass: 0.10916441791108623
-        cubic_coupling: 0.10916441791108623
-        plate_dynamics: 0.10916441791108623
-        pair: 0.1271420220914898
+        viscera: 0.15925393600983417
+        heel_pad_bottoming: 0.10916441791108622
+        heel_pad_hysteresis: 0.14903231044742418
+        torque_onset: 0.10916441791108622
+        arm_mass: 0.10916441791108622
+        cubic_coupling: 0.10916441791108622
+        plate_dynamics: 0.10916441791108622
+        pair: 0.1271419137703876
       per_extension:
-        c: 2.438573905441511
+        c: 2.4385717914280107
         scale:
-          viscera: 0.06530623234863889
-          heel_pad_bottoming: 0.044765679509443324
-          heel_pad_hysteresis: 0.060752963329676724
-          torque_onset: 0.044765679509443324
-          arm_mass: 0.044765679509443324
-          cubic_coupling: 0.044765679509443324
-          plate_dynamics: 0.044765679509443324
-          pair: 0.05213785885585878
-        floor: 0.044765679509443324
+          viscera: 0.06530623234863886
+          heel_pad_bottoming: 0.044765718317097525
+          heel_pad_hysteresis: 0.0611145880434186
+          torque_onset: 0.044765718317097525
+          arm_mass: 0.044765718317097525
+          cubic_coupling: 0.044765718317097525
+          plate_dynamics: 0.044765718317097525
+          pair: 0.052137859634607764
+        floor: 0.044765718317097525
         order_statistic: 'the 20-th smallest of 20: exceeded by a new null with probability
           0.048'
   decision_uses: reduction_thresholds (per extension; reduction_threshold is the pooled
@@ -108,9 +108,9 @@ provenance:
     kind: 'null'
   - name: cal-null-r02
     seed: 1001
-    d_star: 0.052356014922013916
-    best_single: 0.052356014922013916
-    pair_excess: -0.08439309145842677
+    d_star: 0.05267242459165444
+    best_single: 0.05267242459165444
+    pair_excess: -0.08462634650129519
     structure: 0.3989959827035996
     kind: 'null'
   - name: cal-null-r03
@@ -129,9 +129,9 @@ provenance:
     kind: 'null'
   - name: cal-null-r05
     seed: 1004
-    d_star: 0.060930079161120254
-    best_single: 0.060930079161120254
-    pair_excess: 0.050369324718879116
+    d_star: 0.06094899615341276
+    best_single: 0.06094899615341276
+    pair_excess: 0.05037515013317628
     structure: 0.525648331373552
     kind: 'null'
   - name: cal-null-r06
@@ -145,7 +145,7 @@ provenance:
     seed: 1006
     d_star: 0.18166829324313227
     best_single: 0.18166829324313227
-    pair_excess: 0.1012360778455319
+    pair_excess: 0.10123607776126464
     structure: 0.5906157270263661
     kind: 'null'
   - name: cal-null-r08
@@ -157,16 +157,16 @@ provenance:
     kind: 'null'
   - name: cal-null-r09
     seed: 1008
-    d_star: 0.21554080094802208
-    best_single: 0.21554080094802208
-    pair_excess: -0.09524735116624583
+    d_star: 0.2154208832382528
+    best_single: 0.2154208832382528
+    pair_excess: 0.0679389471035372
     structure: 1.355559641188961
     kind: 'null'
   - name: cal-null-r10
     seed: 1009
-    d_star: 0.3510603410531239
-    best_single: 0.3510603410531239
-    pair_excess: -0.032612200162789096
+    d_star: 0.35120026531816806
+    best_single: 0.35120026531816806
+    pair_excess: -0.03271111710261443
     structure: 0.403541640370621
     kind: 'null'
   - name: cal-null-r11
@@ -178,30 +178,30 @@ provenance:
     kind: 'null'
   - name: cal-null-r12
     seed: 1011
-    d_star: 0.4772534940534623
-    best_single: 0.4772534940534623
-    pair_excess: -0.003154767918968293
+    d_star: 0.4772691924659661
+    best_single: 0.4772691924659661
+    pair_excess: -0.003127598429103484
     structure: 0.3584211872496793
     kind: 'null'
   - name: cal-null-r13
     seed: 1012
     d_star: 0.24321118285544274
     best_single: 0.24321118285544274
-    pair_excess: -0.04250530396069285
+    pair_excess: -0.0441913355311202
     structure: 0.5909082073300865
     kind: 'null'
   - name: cal-null-r14
     seed: 1013
-    d_star: 0.2440448657716041
-    best_single: 0.2440448657716041
-    pair_excess: -0.010240274731249444
+    d_star: 0.24404642304053548
+    best_single: 0.24404642304053548
+    pair_excess: -0.010182305840959804
     structure: 0.30258213686641716
     kind: 'null'
   - name: cal-null-r15
     seed: 1014
-    d_star: 0.4162002351135151
-    best_single: 0.4162002351135151
-    pair_excess: 0.025809210619935685
+    d_star: 0.4169181916930521
+    best_single: 0.4169181916930521
+    pair_excess: 0.023546563676258736
     structure: 0.7415171999235292
     kind: 'null'
   - name: cal-null-r16
@@ -213,16 +213,16 @@ provenance:
     kind: 'null'
   - name: cal-null-r17
     seed: 1016
-    d_star: 0.07514134404777018
-    best_single: 0.07514134404777018
+    d_star: 0.07430928746190746
+    best_single: 0.07430928746190746
     pair_excess: 0.0
     structure: 0.24836684542838167
     kind: 'null'
   - name: cal-null-r18
     seed: 1017
-    d_star: 0.10756013944823017
-    best_single: 0.10756013944823017
-    pair_excess: 0.052164494099868786
+    d_star: 0.1077586932359037
+    best_single: 0.1077586932359037
+    pair_excess: 0.0548350087863384
     structure: 0.8701045726178309
     kind: 'null'
   - name: cal-null-r19
@@ -236,14 +236,14 @@ provenance:
     seed: 1019
     d_star: 0.034677465716219213
     best_single: 0.034677465716219213
-    pair_excess: -0.03182222494845788
+    pair_excess: -0.058765943285162825
     structure: 0.2326707265346329
     kind: 'null'
   - name: cal-null-r21
     seed: 1020
-    d_star: 0.3066882201897312
-    best_single: 0.3066882201897312
-    pair_excess: 0.05631461857445075
+    d_star: 0.3066150334245348
+    best_single: 0.3066150334245348
+    pair_excess: 0.05640643989723004
     structure: 0.928730225349158
     kind: 'null'
   - name: cal-null-r22
@@ -263,8 +263,8 @@ provenance:
   - name: cal-null-r24
     seed: 1023
     d_star: 0.0
-    best_single: -0.021821555398388037
-    pair_excess: -0.044169639905142555
+    best_single: -0.012551122736942144
+    pair_excess: -0.030524076206383643
     structure: 0.5124155253890541
     kind: 'null'
   - name: cal-null-r25
@@ -290,23 +290,23 @@ provenance:
     kind: 'null'
   - name: cal-null-r28
     seed: 1027
-    d_star: 0.41379120185839147
-    best_single: 0.41379120185839147
-    pair_excess: 0.17089516758652412
+    d_star: 0.40450708826560855
+    best_single: 0.40450708826560855
+    pair_excess: 0.18016677839629147
     structure: 0.5958746951821021
     kind: 'null'
   - name: cal-null-r29
     seed: 1028
-    d_star: 0.5815731253494718
-    best_single: 0.5815731253494718
-    pair_excess: -0.08389852799414566
+    d_star: 0.581665658798284
+    best_single: 0.581665658798284
+    pair_excess: -0.08422479745160627
     structure: 0.5530682648145676
     kind: 'null'
   - name: cal-null-r30
     seed: 1029
-    d_star: 0.5527523101155887
-    best_single: 0.5527523101155887
-    pair_excess: -0.0034020374369236883
+    d_star: 0.552230587199054
+    best_single: 0.552230587199054
+    pair_excess: -0.002728845289709403
     structure: 0.4479314180835309
     kind: 'null'
   - name: cal-null-r31
@@ -318,16 +318,16 @@ provenance:
     kind: 'null'
   - name: cal-null-r32
     seed: 1031
-    d_star: 0.702749740600886
-    best_single: 0.702749740600886
-    pair_excess: -0.20036736706641733
+    d_star: 0.7027455640034386
+    best_single: 0.7027455640034386
+    pair_excess: -0.200335315873842
     structure: 1.029556856591773
     kind: 'null'
   - name: cal-null-r33
     seed: 1032
     d_star: 0.0034484119177317085
     best_single: 0.0034484119177317085
-    pair_excess: -0.014662605901879178
+    pair_excess: -0.014575842863642774
     structure: 0.9615667146813671
     kind: 'null'
   - name: cal-null-r34
@@ -339,9 +339,9 @@ provenance:
     kind: 'null'
   - name: cal-null-r35
     seed: 1034
-    d_star: 0.07737171475045901
-    best_single: 0.07737171475045901
-    pair_excess: -0.03613814141146254
+    d_star: 0.0774317362272775
+    best_single: 0.0774317362272775
+    pair_excess: -0.03820750188735478
     structure: 0.3677145640522489
     kind: 'null'
   - name: cal-null-r36
@@ -360,44 +360,44 @@ provenance:
     kind: 'null'
   - name: cal-null-r38
     seed: 1037
-    d_star: 0.7850875189330373
-    best_single: 0.7850875189330373
-    pair_excess: 0.0036748966793611615
+    d_star: 0.7850849254426577
+    best_single: 0.7850849254426577
+    pair_excess: 0.0037580824971553684
     structure: 1.1795586322381553
     kind: 'null'
   - name: cal-null-r39
     seed: 1038
-    d_star: 0.1668945871055204
-    best_single: 0.1668945871055204
-    pair_excess: 0.003422570062247776
+    d_star: 0.1669084621710204
+    best_single: 0.1669084621710204
+    pair_excess: 0.0035107785374842715
     structure: 0.27088190795455047
     kind: 'null'
   - name: cal-null-r40
     seed: 1039
     d_star: 0.03985396745138148
     best_single: 0.03985396745138148
-    pair_excess: -0.07595003840209424
+    pair_excess: -0.0759531318844372
     structure: 0.6358269257682984
     kind: 'null'
   - name: cal-null-r41
     seed: 1040
-    d_star: 0.43134092813677205
-    best_single: 0.43134092813677205
-    pair_excess: 0.05700482563919007
+    d_star: 0.4314654060129355
+    best_single: 0.4314654060129355
+    pair_excess: 0.05696954508759955
     structure: 0.5851042035219745
     kind: 'null'
   - name: cal-null-r42
     seed: 1041
     d_star: 0.10749791123659536
     best_single: 0.10749791123659536
-    pair_excess: 0.049039643814053124
+    pair_excess: 0.04900704705451453
     structure: 0.2424338810799957
     kind: 'null'
   - name: cal-null-r43
     seed: 1042
-    d_star: 0.5197335728618839
-    best_single: 0.5197335728618839
-    pair_excess: 0.006531681228596264
+    d_star: 0.5197323674627284
+    best_single: 0.5197323674627284
+    pair_excess: 0.006513146350748178
     structure: 0.7233056738121224
     kind: 'null'
   - name: cal-null-r44
@@ -430,16 +430,16 @@ provenance:
     kind: 'null'
   - name: cal-null-r48
     seed: 1047
-    d_star: 0.24350467139792564
-    best_single: 0.24350467139792564
-    pair_excess: 0.0018308793398023049
+    d_star: 0.23858493447462703
+    best_single: 0.23858493447462703
+    pair_excess: 0.0067018936411361585
     structure: 1.0381788185354663
     kind: 'null'
   - name: cal-null-r49
     seed: 1048
-    d_star: 0.5766418366330776
-    best_single: 0.5766418366330776
-    pair_excess: -0.008163308848452622
+    d_star: 0.5765796346279469
+    best_single: 0.5765796346279469
+    pair_excess: -0.008118985098075071
     structure: 0.5734562224068515
     kind: 'null'
   - name: cal-null-r50
@@ -451,9 +451,9 @@ provenance:
     kind: 'null'
   - name: cal-null-r51
     seed: 1050
-    d_star: 0.42609921681630536
-    best_single: 0.42609921681630536
-    pair_excess: -0.024495548752772267
+    d_star: 0.42408788068442504
+    best_single: 0.42408788068442504
+    pair_excess: 0.060825808889472976
     structure: 0.7672438644758727
     kind: 'null'
   - name: cal-null-r52
@@ -465,9 +465,9 @@ provenance:
     kind: 'null'
   - name: cal-null-r53
     seed: 1052
-    d_star: 0.024466369782913833
-    best_single: -0.005760010683619976
-    pair_excess: 0.024466369782913833
+    d_star: 0.04671239596800647
+    best_single: -0.027865678039838304
+    pair_excess: 0.04671239596800647
     structure: 0.2016783732455384
     kind: 'null'
   - name: cal-null-r54
@@ -509,29 +509,29 @@ provenance:
     seed: 1058
     d_star: 0.10907457684461919
     best_single: 0.10907457684461919
-    pair_excess: -0.19258268894714858
+    pair_excess: -0.18348622829467998
     structure: 0.483458275770114
     kind: 'null'
   - name: cal-gnull-r01
     seed: 9000
     d_star: 0.044848536477865686
     best_single: 0.044848536477865686
-    pair_excess: -0.42115965981030223
+    pair_excess: -0.42121842978434865
     structure: 0.9120807850958181
     kind: generator_null
   - name: cal-gnull-r02
     seed: 9001
-    d_star: 0.06636470053683097
-    best_single: 0.06636470053683097
-    pair_excess: 0.037828586589051416
-    structure: 1.1529965508361006
+    d_star: 0.06636470053680121
+    best_single: 0.06636470053680121
+    pair_excess: 0.037813982108412914
+    structure: 1.1529965508360536
     kind: generator_null
   - name: cal-gnull-r03
     seed: 9002
-    d_star: 0.05888238426062531
-    best_single: 0.05888238426062531
-    pair_excess: 0.020463290611582807
-    structure: 1.132861579420824
+    d_star: 0.059364550545624395
+    best_single: 0.059364550545624395
+    pair_excess: 0.01998638729510982
+    structure: 1.1328615784901874
     kind: generator_null
   - name: cal-gnull-r04
     seed: 9003
@@ -542,52 +542,52 @@ provenance:
     kind: generator_null
   - name: cal-gnull-r05
     seed: 9004
-    d_star: 0.05707305299592269
-    best_single: 0.05707305299592269
-    pair_excess: 0.009150274011516357
-    structure: 1.0402511804836796
+    d_star: 0.05707305295625331
+    best_single: 0.05707305295625331
+    pair_excess: 0.009104722398288523
+    structure: 1.0402511803859544
     kind: generator_null
   - name: cal-gnull-r06
     seed: 9005
-    d_star: 0.049454235571626426
-    best_single: 0.015664412805190153
-    pair_excess: 0.049454235571626426
-    structure: 0.8094660088809333
+    d_star: 0.049454235571439686
+    best_single: 0.015664412806805528
+    pair_excess: 0.049454235571439686
+    structure: 0.8094660088822008
     kind: generator_null
   - name: cal-gnull-r07
     seed: 9006
-    d_star: 0.04468282254102096
-    best_single: 0.04468282254102096
-    pair_excess: -0.006071751727403374
-    structure: 1.063524166212591
+    d_star: 0.044682900156329364
+    best_single: 0.044682900156329364
+    pair_excess: -0.0060718285669706384
+    structure: 1.0635241662345458
     kind: generator_null
   - name: cal-gnull-r08
     seed: 9007
-    d_star: 0.06829017743750476
-    best_single: 0.06829017743750476
-    pair_excess: 2.7407680951885283e-05
-    structure: 1.474652020691404
+    d_star: 0.06829017743750032
+    best_single: 0.06829017743750032
+    pair_excess: 2.7407680908031473e-05
+    structure: 1.4746520206913905
     kind: generator_null
   - name: cal-gnull-r09
     seed: 9008
-    d_star: 0.04383123691655255
-    best_single: 0.04383123691655255
-    pair_excess: 0.01819540727149982
-    structure: 0.9247960412622205
+    d_star: 0.04383123691723356
+    best_single: 0.04383123691723356
+    pair_excess: 0.018195412111017717
+    structure: 0.9247960412628717
     kind: generator_null
   - name: cal-gnull-r10
     seed: 9009
-    d_star: 0.12115666568567429
-    best_single: 0.12115666568567429
-    pair_excess: 0.06995533053853165
-    structure: 1.124841409004918
+    d_star: 0.12115666568130212
+    best_single: 0.12115666568130212
+    pair_excess: 0.0698688689149366
+    structure: 1.1248414090058916
     kind: generator_null
   - name: cal-gnull-r11
     seed: 9010
-    d_star: 0.1413777300289052
-    best_single: 0.1413777300289052
-    pair_excess: 0.05101907379707926
-    structure: 1.0495448173218953
+    d_star: 0.1413777300275385
+    best_single: 0.1413777300275385
+    pair_excess: 0.05101907483542356
+    structure: 1.0495448173180613
     kind: generator_null
   - name: cal-gnull-r12
     seed: 9011
@@ -598,38 +598,38 @@ provenance:
     kind: generator_null
   - name: cal-gnull-r13
     seed: 9012
-    d_star: 0.09854425812483436
-    best_single: 0.09854425812483436
-    pair_excess: 0.015623574948030239
-    structure: 1.1086520266232234
+    d_star: 0.09854425657296484
+    best_single: 0.09854425657296484
+    pair_excess: 0.015491311146000775
+    structure: 1.1086520266158673
     kind: generator_null
   - name: cal-gnull-r14
     seed: 9013
-    d_star: 0.13280472117256858
-    best_single: 0.13280472117256858
-    pair_excess: 0.0488330909460285
-    structure: 1.4048561763701106
+    d_star: 0.13280472082248196
+    best_single: 0.13280472082248196
+    pair_excess: 0.05009078109185494
+    structure: 1.404856176167565
     kind: generator_null
   - name: cal-gnull-r15
     seed: 9014
-    d_star: 0.04971669086677877
-    best_single: 0.04127950466560548
-    pair_excess: 0.04971669086677877
-    structure: 1.4291991735591651
+    d_star: 0.0497166908668254
+    best_single: 0.041279504665550526
+    pair_excess: 0.0497166908668254
+    structure: 1.429199173559145
     kind: generator_null
   - name: cal-gnull-r16
     seed: 9015
-    d_star: 0.05593875735637954
+    d_star: 0.06500837200706744
     best_single: 0.05593875735637954
-    pair_excess: 0.055852799978364565
+    pair_excess: 0.06500837200706744
     structure: 1.0452526006851266
     kind: generator_null
   - name: cal-gnull-r17
     seed: 9016
-    d_star: 0.09777197479208022
-    best_single: 0.07646728540116288
-    pair_excess: 0.09777197479208022
-    structure: 1.0786048326645603
+    d_star: 0.09777503897176076
+    best_single: 0.07646728540113623
+    pair_excess: 0.09777503897176076
+    structure: 1.0786048326645248
     kind: generator_null
   - name: cal-gnull-r18
     seed: 9017
@@ -640,17 +640,17 @@ provenance:
     kind: generator_null
   - name: cal-gnull-r19
     seed: 9018
-    d_star: 0.08718926833547547
-    best_single: 0.08718926833547547
-    pair_excess: 0.05549421403219734
-    structure: 1.1252208247526223
+    d_star: 0.08718926833549534
+    best_single: 0.08718926833549534
+    pair_excess: 0.05549421403216037
+    structure: 1.1252208247526356
     kind: generator_null
   - name: cal-gnull-r20
     seed: 9019
-    d_star: 0.06580936822427919
-    best_single: 0.025693427105420885
-    pair_excess: 0.06580936822427919
-    structure: 1.0773120063827548
+    d_star: 0.06366210180226639
+    best_single: 0.025967230052879597
+    pair_excess: 0.06366210180226639
+    structure: 1.0773120105151754
     kind: generator_null
 landings:
   forefoot:
