@@ -654,18 +654,18 @@ provenance:
     kind: generator_null
 landings:
   forefoot:
-    reduction_threshold: 0.5473357438204733
+    reduction_threshold: 0.5370385566679609
     reduction_thresholds:
-      viscera: 1.8161575448494836
-      heel_pad_bottoming: 0.35865543273838957
-      heel_pad_hysteresis: 0.35865543273838957
-      torque_onset: 0.35865543273838957
-      arm_mass: 0.35865543273838957
-      cubic_coupling: 0.35865543273838957
-      plate_dynamics: 0.5421979049910746
-      stretch_reflex: 0.9084549273088061
-      pair: 0.35865543273838957
-    structure_threshold_percent: 2.872239686092418
+      viscera: 1.4024740343216606
+      heel_pad_bottoming: 0.3426877630130759
+      heel_pad_hysteresis: 0.3426877630130759
+      torque_onset: 0.3426877630130759
+      arm_mass: 0.3426877630130759
+      cubic_coupling: 0.3426877630130759
+      plate_dynamics: 0.5488337251660784
+      stretch_reflex: 0.7204925238055897
+      pair: 0.3426877630130759
+    structure_threshold_percent: 2.8728557117969995
     provenance:
       suite: 'benchmarks/diagnosis/suite.yaml: subset forefoot_calibration (null subjects
         landing forefoot first: model-made with nuisance, cases.py; generator-made,
@@ -693,31 +693,31 @@ landings:
           seeds: 1000-1058
           order_statistic: 'the 57-th smallest of 59: a new null exceeds it with probability
             0.050 (distribution-free), per statistic'
-          reduction_threshold: 0.4769408104984436
-          structure_threshold_percent: 1.1823968582257052
+          reduction_threshold: 0.4777348284616191
+          structure_threshold_percent: 1.1825651438389002
           reduction_thresholds:
-            viscera: 0.5422237657899768
-            heel_pad_bottoming: 0.35865543273838957
-            heel_pad_hysteresis: 0.35865543273838957
-            torque_onset: 0.35865543273838957
-            arm_mass: 0.35865543273838957
-            cubic_coupling: 0.35865543273838957
-            plate_dynamics: 0.5421979049910746
-            stretch_reflex: 0.35865543273838957
-            pair: 0.35865543273838957
+            viscera: 0.4694577013009092
+            heel_pad_bottoming: 0.3426877630130759
+            heel_pad_hysteresis: 0.3426877630130759
+            torque_onset: 0.3426877630130759
+            arm_mass: 0.3426877630130759
+            cubic_coupling: 0.3426877630130759
+            plate_dynamics: 0.5488337251660784
+            stretch_reflex: 0.3426877630130759
+            pair: 0.3426877630130759
           per_extension:
-            c: 6.131311694001026
+            c: 5.274123746509972
             scale:
-              viscera: 0.08843519834760599
-              heel_pad_bottoming: 0.0584957103207302
-              heel_pad_hysteresis: 0.0584957103207302
-              torque_onset: 0.0584957103207302
-              arm_mass: 0.0584957103207302
-              cubic_coupling: 0.0584957103207302
-              plate_dynamics: 0.08843098052274356
-              stretch_reflex: 0.0584957103207302
-              pair: 0.0584957103207302
-            floor: 0.0584957103207302
+              viscera: 0.08901150671930325
+              heel_pad_bottoming: 0.0649752981696422
+              heel_pad_hysteresis: 0.0649752981696422
+              torque_onset: 0.0649752981696422
+              arm_mass: 0.0649752981696422
+              cubic_coupling: 0.0649752981696422
+              plate_dynamics: 0.10406159421823508
+              stretch_reflex: 0.0649752981696422
+              pair: 0.0649752981696422
+            floor: 0.0649752981696422
             order_statistic: 'the 57-th smallest of 59: exceeded by a new null with
               probability 0.050'
         generator_null:
@@ -727,31 +727,31 @@ landings:
           seeds: 9000-9019
           order_statistic: 'the 20-th smallest of 20: a new null exceeds it with probability
             0.048 (distribution-free), per statistic'
-          reduction_threshold: 0.5473357438204733
-          structure_threshold_percent: 2.872239686092418
+          reduction_threshold: 0.5370385566679609
+          structure_threshold_percent: 2.8728557117969995
           reduction_thresholds:
-            viscera: 1.8161575448494836
-            heel_pad_bottoming: 0.24681563609091586
-            heel_pad_hysteresis: 0.24681563609091586
-            torque_onset: 0.24681563609091586
-            arm_mass: 0.24681563609091586
-            cubic_coupling: 0.24681563609091586
-            plate_dynamics: 0.24681563609091586
-            stretch_reflex: 0.9084549273088061
-            pair: 0.24681563609091586
+            viscera: 1.4024740343216606
+            heel_pad_bottoming: 0.2407336168562451
+            heel_pad_hysteresis: 0.2407336168562451
+            torque_onset: 0.2407336168562451
+            arm_mass: 0.2407336168562451
+            cubic_coupling: 0.2407336168562451
+            plate_dynamics: 0.2407336168562451
+            stretch_reflex: 0.7204925238055897
+            pair: 0.2407336168562451
           per_extension:
-            c: 4.042293615816633
+            c: 3.1129055382355877
             scale:
-              viscera: 0.44928887346115737
-              heel_pad_bottoming: 0.06105831479563456
-              heel_pad_hysteresis: 0.06105831479563456
-              torque_onset: 0.06105831479563456
-              arm_mass: 0.06105831479563456
-              cubic_coupling: 0.06105831479563456
-              plate_dynamics: 0.06105831479563456
-              stretch_reflex: 0.22473749154544725
-              pair: 0.06105831479563456
-            floor: 0.06105831479563456
+              viscera: 0.450535365463287
+              heel_pad_bottoming: 0.07733405781169134
+              heel_pad_hysteresis: 0.07733405781169134
+              torque_onset: 0.07733405781169134
+              arm_mass: 0.07733405781169134
+              cubic_coupling: 0.07733405781169134
+              plate_dynamics: 0.07733405781169134
+              stretch_reflex: 0.23145338493437514
+              pair: 0.07733405781169134
+            floor: 0.07733405781169134
             order_statistic: 'the 20-th smallest of 20: exceeded by a new null with
               probability 0.048'
       decision_uses: reduction_thresholds (per extension; reduction_threshold is the
@@ -762,554 +762,554 @@ landings:
       null_values:
       - name: cal-ff-null-r01
         seed: 1000
-        d_star: 0.29735159028237745
-        best_single: 0.29735159028237745
-        pair_excess: 0.03429809425571384
-        structure: 0.4506322925862095
+        d_star: 0.29777151126851886
+        best_single: 0.29777151126851886
+        pair_excess: 0.03167664021827399
+        structure: 0.4505728360810398
         kind: 'null'
       - name: cal-ff-null-r02
         seed: 1001
-        d_star: 0.02704730128074584
-        best_single: 0.02704730128074584
-        pair_excess: -0.0028849166903427426
-        structure: 0.3142155858085059
+        d_star: 0.027035938684323635
+        best_single: 0.027035938684323635
+        pair_excess: -0.0017926283193521186
+        structure: 0.31404736820401524
         kind: 'null'
       - name: cal-ff-null-r03
         seed: 1002
-        d_star: 0.15352027976014804
-        best_single: 0.15352027976014804
-        pair_excess: -0.2523600736287057
-        structure: 0.6174967776782058
+        d_star: 0.15441499421468674
+        best_single: 0.15441499421468674
+        pair_excess: -0.25228831035945254
+        structure: 0.6183378544392384
         kind: 'null'
       - name: cal-ff-null-r04
         seed: 1003
-        d_star: 0.11294472733179506
-        best_single: 0.11294472733179506
-        pair_excess: 0.09836436243901858
-        structure: 0.7324832715036889
+        d_star: 0.11366931326559282
+        best_single: 0.11366931326559282
+        pair_excess: 0.09806414875826708
+        structure: 0.7333442280335829
         kind: 'null'
       - name: cal-ff-null-r05
         seed: 1004
-        d_star: 0.10600058207911589
-        best_single: 0.10600058207911589
-        pair_excess: 0.006734320754662182
-        structure: 0.6917034013225917
+        d_star: 0.10668110817188226
+        best_single: 0.10668110817188226
+        pair_excess: 0.00655639833981414
+        structure: 0.6919664930156448
         kind: 'null'
       - name: cal-ff-null-r06
         seed: 1005
-        d_star: 0.08243331539779675
-        best_single: 0.08243331539779675
-        pair_excess: 0.08014093725774873
-        structure: 0.5677061959649453
+        d_star: 0.08334667474929136
+        best_single: 0.08334667474929136
+        pair_excess: 0.07937175371571614
+        structure: 0.568281615817816
         kind: 'null'
       - name: cal-ff-null-r07
         seed: 1006
-        d_star: 0.01831292360384329
-        best_single: 0.01831292360384329
-        pair_excess: -0.016805979371984026
-        structure: 0.6118440926249769
+        d_star: 0.04852654540802137
+        best_single: 0.0011391329763453806
+        pair_excess: 0.04852654540802137
+        structure: 0.6106181165896261
         kind: 'null'
       - name: cal-ff-null-r08
         seed: 1007
-        d_star: 0.07340077513974053
-        best_single: 0.07340077513974053
-        pair_excess: 0.03927768121496977
-        structure: 0.6482352313295446
+        d_star: 0.07935536433118351
+        best_single: 0.07935536433118351
+        pair_excess: 0.023023986971289934
+        structure: 0.6475269986099601
         kind: 'null'
       - name: cal-ff-null-r09
         seed: 1008
-        d_star: 0.5220590923457391
-        best_single: 0.5220590923457391
-        pair_excess: 0.009534264177967877
-        structure: 1.5409653377809938
+        d_star: 0.5399606329564253
+        best_single: 0.5399606329564253
+        pair_excess: -0.014463121799123124
+        structure: 1.5441987481613824
         kind: 'null'
       - name: cal-ff-null-r10
         seed: 1009
-        d_star: 0.10231982563740227
-        best_single: 0.10231982563740227
-        pair_excess: -0.04146234117404224
-        structure: 0.49810858253682166
+        d_star: 0.10501068998144436
+        best_single: 0.10501068998144436
+        pair_excess: 0.07926192098028395
+        structure: 0.49975317700217536
         kind: 'null'
       - name: cal-ff-null-r11
         seed: 1010
-        d_star: 0.044187412116639346
-        best_single: 0.044187412116639346
-        pair_excess: 0.04074815067452098
-        structure: 0.4228984526468236
+        d_star: 0.04964527038313482
+        best_single: 0.04964527038313482
+        pair_excess: 0.01454448009842424
+        structure: 0.42283541529963686
         kind: 'null'
       - name: cal-ff-null-r12
         seed: 1011
-        d_star: 0.11596405698472156
-        best_single: 0.11596405698472156
-        pair_excess: -0.046086039005324375
-        structure: 0.7916866607719912
+        d_star: 0.12423913959441168
+        best_single: 0.12423913959441168
+        pair_excess: -0.056382552857285106
+        structure: 0.791229233108319
         kind: 'null'
       - name: cal-ff-null-r13
         seed: 1012
-        d_star: 0.04817223048444286
-        best_single: 0.04817223048444286
-        pair_excess: 0.0014848236426098227
-        structure: 0.5251977327060711
+        d_star: 0.04747468671415245
+        best_single: 0.04747468671415245
+        pair_excess: -0.09241720837224321
+        structure: 0.5251522032338605
         kind: 'null'
       - name: cal-ff-null-r14
         seed: 1013
-        d_star: 0.03015357390342388
-        best_single: 0.03015357390342388
-        pair_excess: 0.010786201320114763
-        structure: 0.5294844642829797
+        d_star: 0.023182139487337827
+        best_single: 0.02004058832222766
+        pair_excess: 0.023182139487337827
+        structure: 0.5291643369846588
         kind: 'null'
       - name: cal-ff-null-r15
         seed: 1014
-        d_star: 0.4191636422351417
-        best_single: 0.4191636422351417
-        pair_excess: 0.020537166378062355
-        structure: 1.0602994605839753
+        d_star: 0.4174293378951155
+        best_single: 0.4174293378951155
+        pair_excess: 0.017115105605895464
+        structure: 1.0597251442676447
         kind: 'null'
       - name: cal-ff-null-r16
         seed: 1015
-        d_star: 0.283515012454044
-        best_single: 0.283515012454044
-        pair_excess: 0.13244420017448977
-        structure: 0.7037294352763164
+        d_star: 0.2839846365061931
+        best_single: 0.2839846365061931
+        pair_excess: 0.13333736836475452
+        structure: 0.7041320153601305
         kind: 'null'
       - name: cal-ff-null-r17
         seed: 1016
-        d_star: 0.021395760492916138
-        best_single: 0.021395760492916138
+        d_star: 0.01887955585669543
+        best_single: 0.01887955585669543
         pair_excess: 0.0
-        structure: 0.5718956461277138
+        structure: 0.5720716733306868
         kind: 'null'
       - name: cal-ff-null-r18
         seed: 1017
-        d_star: 0.023572688750464588
-        best_single: 0.023572688750464588
-        pair_excess: -0.027001217503828556
-        structure: 0.60283229417101
+        d_star: 0.022991780388425753
+        best_single: 0.022991780388425753
+        pair_excess: -0.02607530950810555
+        structure: 0.6030458474147586
         kind: 'null'
       - name: cal-ff-null-r19
         seed: 1018
-        d_star: 0.18982086370154394
-        best_single: 0.18982086370154394
-        pair_excess: 0.10289922326377088
-        structure: 0.3805266003724234
+        d_star: 0.17888241836885677
+        best_single: 0.17888241836885677
+        pair_excess: 0.10040698092512645
+        structure: 0.3803013412851415
         kind: 'null'
       - name: cal-ff-null-r20
         seed: 1019
-        d_star: 0.1021426629316019
-        best_single: 0.1021426629316019
-        pair_excess: 0.012088256531955
-        structure: 0.7452023697635679
+        d_star: 0.10227002174545285
+        best_single: 0.10227002174545285
+        pair_excess: 0.011201187685180414
+        structure: 0.7454274017783767
         kind: 'null'
       - name: cal-ff-null-r21
         seed: 1020
-        d_star: 0.0
-        best_single: -0.0034925141726067643
+        d_star: 0.003987805140386547
+        best_single: 0.003987805140386547
         pair_excess: 0.0
-        structure: 0.9146864840383544
+        structure: 0.9135418386196295
         kind: 'null'
       - name: cal-ff-null-r22
         seed: 1021
-        d_star: 0.4769408104984436
-        best_single: 0.4769408104984436
-        pair_excess: 0.053936789619018155
-        structure: 0.9575192624271289
+        d_star: 0.4777348284616191
+        best_single: 0.4777348284616191
+        pair_excess: 0.05268343291314104
+        structure: 0.9543287396214198
         kind: 'null'
       - name: cal-ff-null-r23
         seed: 1022
-        d_star: 0.06431583015968756
-        best_single: 0.06431583015968756
-        pair_excess: 0.020639376201678328
-        structure: 0.8644850242419914
+        d_star: 0.06056168045067223
+        best_single: 0.06056168045067223
+        pair_excess: -0.005578442588204946
+        structure: 0.8616826017022916
         kind: 'null'
       - name: cal-ff-null-r24
         seed: 1023
-        d_star: 0.15405114016082688
-        best_single: 0.15405114016082688
-        pair_excess: 0.04187028807380333
-        structure: 0.45321570626175867
+        d_star: 0.15623776548476842
+        best_single: 0.15623776548476842
+        pair_excess: 0.036834056474353116
+        structure: 0.4535189331735078
         kind: 'null'
       - name: cal-ff-null-r25
         seed: 1024
-        d_star: 0.05400504615591495
-        best_single: 0.05400504615591495
-        pair_excess: -0.04754276613979547
-        structure: 0.16374193488471467
+        d_star: 0.05036651483839649
+        best_single: 0.05036651483839649
+        pair_excess: -0.04634331193768326
+        structure: 0.1632651797989768
         kind: 'null'
       - name: cal-ff-null-r26
         seed: 1025
-        d_star: 0.195799050652828
-        best_single: 0.195799050652828
+        d_star: 0.19603327580372198
+        best_single: 0.19603327580372198
         pair_excess: 0.0
-        structure: 0.444546410246933
+        structure: 0.4435821304853958
         kind: 'null'
       - name: cal-ff-null-r27
         seed: 1026
-        d_star: 0.14369015957922593
-        best_single: 0.14369015957922593
-        pair_excess: -0.022335038217727754
-        structure: 0.3026485063307195
+        d_star: 0.14498681020127535
+        best_single: 0.14498681020127535
+        pair_excess: -0.026415290101419187
+        structure: 0.30315339595219815
         kind: 'null'
       - name: cal-ff-null-r28
         seed: 1027
-        d_star: 0.34211231510965656
-        best_single: 0.34211231510965656
-        pair_excess: 0.005116257767361576
-        structure: 0.7786151547459306
+        d_star: 0.3426877630130759
+        best_single: 0.3426877630130759
+        pair_excess: 0.004465898012598113
+        structure: 0.7787701183646254
         kind: 'null'
       - name: cal-ff-null-r29
         seed: 1028
-        d_star: 0.07717556033963202
-        best_single: 0.07717556033963202
-        pair_excess: -0.3188599796374445
-        structure: 0.3160061182342946
+        d_star: 0.07761565521027824
+        best_single: 0.07761565521027824
+        pair_excess: -0.3165954840454388
+        structure: 0.31618766225797607
         kind: 'null'
       - name: cal-ff-null-r30
         seed: 1029
-        d_star: 0.42033096535312797
-        best_single: 0.42033096535312797
-        pair_excess: -0.026350269678500737
-        structure: 1.4092021779495665
+        d_star: 0.4208103615814176
+        best_single: 0.4208103615814176
+        pair_excess: -0.02614859456904861
+        structure: 1.4092597941931602
         kind: 'null'
       - name: cal-ff-null-r31
         seed: 1030
-        d_star: 0.0231726405654189
-        best_single: 0.0231726405654189
-        pair_excess: -0.001569037606103163
-        structure: 0.3900832118071372
+        d_star: 0.01941366025924851
+        best_single: 0.01941366025924851
+        pair_excess: -0.001966461172867362
+        structure: 0.3904557188022183
         kind: 'null'
       - name: cal-ff-null-r32
         seed: 1031
-        d_star: 0.2641227193524015
-        best_single: 0.2641227193524015
-        pair_excess: 0.1426305378094821
-        structure: 0.7375941536792888
+        d_star: 0.2650252695948967
+        best_single: 0.2650252695948967
+        pair_excess: 0.1422524821400657
+        structure: 0.7381611289073752
         kind: 'null'
       - name: cal-ff-null-r33
         seed: 1032
-        d_star: 0.09172968881829358
-        best_single: 0.09172968881829358
-        pair_excess: -0.009498964686445732
-        structure: 0.8536694793860031
+        d_star: 0.09199728569198196
+        best_single: 0.09199728569198196
+        pair_excess: -0.010458980736734236
+        structure: 0.8535898053868555
         kind: 'null'
       - name: cal-ff-null-r34
         seed: 1033
-        d_star: 0.13514545305737824
-        best_single: 0.13514545305737824
-        pair_excess: -0.06044034698241141
-        structure: 0.9331507369288492
+        d_star: 0.13544711558310063
+        best_single: 0.13544711558310063
+        pair_excess: -0.06497226976903647
+        structure: 0.9331389896159223
         kind: 'null'
       - name: cal-ff-null-r35
         seed: 1034
-        d_star: 0.1190635849012397
-        best_single: 0.1190635849012397
-        pair_excess: -0.04223608262252254
-        structure: 0.7471694556329265
+        d_star: 0.11961602925194836
+        best_single: 0.11961602925194836
+        pair_excess: -0.042513504390710666
+        structure: 0.7472706759268666
         kind: 'null'
       - name: cal-ff-null-r36
         seed: 1035
-        d_star: 0.16252545057606038
-        best_single: 0.16252545057606038
-        pair_excess: 0.009190116246475255
-        structure: 0.7553723256899597
+        d_star: 0.1635424646653293
+        best_single: 0.1635424646653293
+        pair_excess: 0.00908232803415443
+        structure: 0.755826790872743
         kind: 'null'
       - name: cal-ff-null-r37
         seed: 1036
-        d_star: 0.1366468862888609
-        best_single: 0.1366468862888609
-        pair_excess: -0.017221964860040573
-        structure: 0.8117426504375564
+        d_star: 0.13246494239280637
+        best_single: 0.13246494239280637
+        pair_excess: -0.015709490065051845
+        structure: 0.8092463252191322
         kind: 'null'
       - name: cal-ff-null-r38
         seed: 1037
-        d_star: 0.030938894264678996
-        best_single: 0.030938894264678996
-        pair_excess: 0.001025880476056562
-        structure: 0.5038360826382596
+        d_star: 0.030135310171632623
+        best_single: 0.030135310171632623
+        pair_excess: 0.000358235572286425
+        structure: 0.5036514680147035
         kind: 'null'
       - name: cal-ff-null-r39
         seed: 1038
-        d_star: 0.15654845786005822
-        best_single: 0.15654845786005822
-        pair_excess: 0.09020627969951656
-        structure: 0.46280725745183493
+        d_star: 0.15941390334315542
+        best_single: 0.15941390334315542
+        pair_excess: 0.08768063186159458
+        structure: 0.46242872201970986
         kind: 'null'
       - name: cal-ff-null-r40
         seed: 1039
-        d_star: 0.14624182198143443
-        best_single: 0.08919353845465994
-        pair_excess: 0.14624182198143443
-        structure: 0.3998637677280968
+        d_star: 0.13678758253709522
+        best_single: 0.09473249513927107
+        pair_excess: 0.13678758253709522
+        structure: 0.3995401882314162
         kind: 'null'
       - name: cal-ff-null-r41
         seed: 1040
-        d_star: 0.23515535857394787
-        best_single: 0.23515535857394787
-        pair_excess: -0.13299218501964727
-        structure: 0.9172750015989226
+        d_star: 0.23439445272424297
+        best_single: 0.23439445272424297
+        pair_excess: -0.13081696656331343
+        structure: 0.9165536219794104
         kind: 'null'
       - name: cal-ff-null-r42
         seed: 1041
-        d_star: 0.4384017848107681
-        best_single: 0.4384017848107681
-        pair_excess: 0.09716169053255597
-        structure: 0.6361803976784376
+        d_star: 0.4391280951239577
+        best_single: 0.4391280951239577
+        pair_excess: 0.09496020759002965
+        structure: 0.6355643760575184
         kind: 'null'
       - name: cal-ff-null-r43
         seed: 1042
-        d_star: 0.14842729611019634
-        best_single: 0.14842729611019634
-        pair_excess: 0.031337029586853915
-        structure: 0.28842782039809495
+        d_star: 0.1481863991515764
+        best_single: 0.1481863991515764
+        pair_excess: 0.031216735061772694
+        structure: 0.2883486608873746
         kind: 'null'
       - name: cal-ff-null-r44
         seed: 1043
-        d_star: 0.19494254801455446
-        best_single: 0.19494254801455446
-        pair_excess: -0.00012946814537040385
-        structure: 0.7519408196133367
+        d_star: 0.19716439598283786
+        best_single: 0.19716439598283786
+        pair_excess: 0.0018010868450528683
+        structure: 0.7640072796654144
         kind: 'null'
       - name: cal-ff-null-r45
         seed: 1044
-        d_star: 0.5421979049910746
-        best_single: 0.5421979049910746
+        d_star: 0.5419001302881732
+        best_single: 0.5419001302881732
         pair_excess: 0.0
-        structure: 0.9713605215023249
+        structure: 0.97114843508445
         kind: 'null'
       - name: cal-ff-null-r46
         seed: 1045
         d_star: 0.0
-        best_single: -0.0063556755284746025
-        pair_excess: -0.0512073265310653
-        structure: 0.48987144191324866
+        best_single: -0.0060382742749880425
+        pair_excess: -0.053274292092444275
+        structure: 0.48946845957820906
         kind: 'null'
       - name: cal-ff-null-r47
         seed: 1046
-        d_star: 0.28135765074641417
-        best_single: 0.28135765074641417
-        pair_excess: -0.15543899378323844
-        structure: 0.558793185356745
+        d_star: 0.27781011164060276
+        best_single: 0.27781011164060276
+        pair_excess: -0.15245232175754464
+        structure: 0.5585546852731404
         kind: 'null'
       - name: cal-ff-null-r48
         seed: 1047
         d_star: 0.0
-        best_single: -0.003094185250474668
+        best_single: -0.0029041225824757433
         pair_excess: 0.0
-        structure: 0.5789900435283144
+        structure: 0.5782959368272675
         kind: 'null'
       - name: cal-ff-null-r49
         seed: 1048
-        d_star: 0.05547231774442585
-        best_single: 0.05547231774442585
-        pair_excess: -0.002588834889194813
-        structure: 0.6229416012059781
+        d_star: 0.055443565009483886
+        best_single: 0.055443565009483886
+        pair_excess: -0.0030869543984811676
+        structure: 0.6229752168064804
         kind: 'null'
       - name: cal-ff-null-r50
         seed: 1049
-        d_star: 0.11158826329494076
-        best_single: 0.11158826329494076
-        pair_excess: -0.042754950466106334
-        structure: 0.37599907082083645
+        d_star: 0.10946147890384883
+        best_single: 0.10946147890384883
+        pair_excess: -0.04254991649866535
+        structure: 0.3814520179399339
         kind: 'null'
       - name: cal-ff-null-r51
         seed: 1050
-        d_star: 0.16770445076880913
-        best_single: 0.1649636369317431
-        pair_excess: 0.16770445076880913
-        structure: 1.1823968582257052
+        d_star: 0.1672897636664452
+        best_single: 0.16504172789445948
+        pair_excess: 0.1672897636664452
+        structure: 1.1825651438389002
         kind: 'null'
       - name: cal-ff-null-r52
         seed: 1051
-        d_star: 0.1959060857534145
-        best_single: 0.1959060857534145
-        pair_excess: 0.04300798642174919
-        structure: 0.7877537155863319
+        d_star: 0.19626002358357908
+        best_single: 0.19626002358357908
+        pair_excess: 0.04274669812627396
+        structure: 0.7877822335505131
         kind: 'null'
       - name: cal-ff-null-r53
         seed: 1052
-        d_star: 0.1868334814451882
-        best_single: 0.1868334814451882
-        pair_excess: -0.10050275520875551
-        structure: 0.5893178810447031
+        d_star: 0.18995259045396484
+        best_single: 0.18995259045396484
+        pair_excess: -0.10154226568925062
+        structure: 0.5898805357191401
         kind: 'null'
       - name: cal-ff-null-r54
         seed: 1053
-        d_star: 0.0584957103207302
-        best_single: 0.0584957103207302
-        pair_excess: 0.026876605593150082
-        structure: 0.6205471571336396
+        d_star: 0.059389231848252066
+        best_single: 0.059389231848252066
+        pair_excess: 0.027757528576149104
+        structure: 0.6216677780105822
         kind: 'null'
       - name: cal-ff-null-r55
         seed: 1054
-        d_star: 0.09442864564769038
-        best_single: 0.09442864564769038
+        d_star: 0.09445387517087733
+        best_single: 0.09445387517087733
         pair_excess: 0.0
-        structure: 0.4502254981447131
+        structure: 0.45006743757571016
         kind: 'null'
       - name: cal-ff-null-r56
         seed: 1055
-        d_star: 0.11058147779155592
-        best_single: 0.11058147779155592
-        pair_excess: -0.07865829984873951
-        structure: 0.4043727031009145
+        d_star: 0.11029463150156193
+        best_single: 0.11029463150156193
+        pair_excess: -0.0790819588850371
+        structure: 0.4043880426504751
         kind: 'null'
       - name: cal-ff-null-r57
         seed: 1056
-        d_star: 0.05351993950344924
-        best_single: 0.05351993950344924
-        pair_excess: -0.02024889785514883
-        structure: 0.43042491043725434
+        d_star: 0.05215670230005376
+        best_single: 0.05215670230005376
+        pair_excess: -0.016892060629721373
+        structure: 0.43062463065493906
         kind: 'null'
       - name: cal-ff-null-r58
         seed: 1057
-        d_star: 0.23186251510781974
-        best_single: 0.23186251510781974
-        pair_excess: -0.07555494197027834
-        structure: 0.4792828443839652
+        d_star: 0.23019405754878342
+        best_single: 0.23019405754878342
+        pair_excess: -0.07215897795095083
+        structure: 0.4793576674250945
         kind: 'null'
       - name: cal-ff-null-r59
         seed: 1058
-        d_star: 0.23196606477329984
-        best_single: 0.23196606477329984
-        pair_excess: 0.02370456430218204
-        structure: 0.762860968212162
+        d_star: 0.32174434667405294
+        best_single: 0.32174434667405294
+        pair_excess: -0.011472803291744382
+        structure: 0.7628300465614528
         kind: 'null'
       - name: cal-ff-gnull-r01
         seed: 9000
-        d_star: 0.4596610108803565
-        best_single: 0.4596610108803565
-        pair_excess: 0.008908824987159392
-        structure: 2.3745460942303476
+        d_star: 0.4593498147606102
+        best_single: 0.4593498147606102
+        pair_excess: 0.009080491061323248
+        structure: 2.366617601625737
         kind: generator_null
       - name: cal-ff-gnull-r02
         seed: 9001
-        d_star: 0.2516888660363067
-        best_single: 0.2516888660363067
-        pair_excess: 0.14228996847864706
-        structure: 2.3832757956039865
+        d_star: 0.25150923990628216
+        best_single: 0.25150923990628216
+        pair_excess: 0.1658534731172846
+        structure: 2.3826394181173978
         kind: generator_null
       - name: cal-ff-gnull-r03
         seed: 9002
-        d_star: 0.5473357438204733
-        best_single: 0.5473357438204733
-        pair_excess: -0.006146206813115174
-        structure: 2.7880225699340837
+        d_star: 0.5047825138623078
+        best_single: 0.5047825138623078
+        pair_excess: -0.004604384527637451
+        structure: 2.550619453685883
         kind: generator_null
       - name: cal-ff-gnull-r04
         seed: 9003
-        d_star: 0.23970273595717428
-        best_single: 0.23970273595717428
-        pair_excess: 0.18146055503562142
-        structure: 2.2649371574388977
+        d_star: 0.2399180070676069
+        best_single: 0.2399180070676069
+        pair_excess: 0.18161892190149298
+        structure: 2.2661059479153227
         kind: generator_null
       - name: cal-ff-gnull-r05
         seed: 9004
-        d_star: 0.24516340138880777
-        best_single: 0.24516340138880777
-        pair_excess: 0.023430832306200355
-        structure: 2.1914517569622696
+        d_star: 0.24542697673378022
+        best_single: 0.24542697673378022
+        pair_excess: 0.02439002103310217
+        structure: 2.191399482028623
         kind: generator_null
       - name: cal-ff-gnull-r06
         seed: 9005
-        d_star: 0.4458314943214243
-        best_single: 0.4458314943214243
-        pair_excess: 0.03318731445146628
-        structure: 2.4957583715322897
+        d_star: 0.44759721569751254
+        best_single: 0.44759721569751254
+        pair_excess: 0.03130191189840337
+        structure: 2.4882362097197572
         kind: generator_null
       - name: cal-ff-gnull-r07
         seed: 9006
-        d_star: 0.5367132956337772
-        best_single: 0.5367132956337772
-        pair_excess: 0.008277937415327785
-        structure: 2.64493654943446
+        d_star: 0.5370385566679609
+        best_single: 0.5370385566679609
+        pair_excess: 0.007865703110921607
+        structure: 2.644910464680124
         kind: generator_null
       - name: cal-ff-gnull-r08
         seed: 9007
-        d_star: 0.16046310819581622
-        best_single: 0.15663938102341968
-        pair_excess: 0.16046310819581622
-        structure: 2.773448361014508
+        d_star: 0.15719822219101587
+        best_single: 0.15719822219101587
+        pair_excess: 0.14499211134318313
+        structure: 2.7752525379679964
         kind: generator_null
       - name: cal-ff-gnull-r09
         seed: 9008
-        d_star: 0.24462192920120474
-        best_single: 0.059202660403601115
-        pair_excess: 0.24462192920120474
-        structure: 1.9793703557305933
+        d_star: 0.12620963648993244
+        best_single: 0.08527447097546126
+        pair_excess: 0.12620963648993244
+        structure: 2.045679063678617
         kind: generator_null
       - name: cal-ff-gnull-r10
         seed: 9009
-        d_star: 0.00905744730205571
-        best_single: 0.00905744730205571
-        pair_excess: -0.020124617339979167
-        structure: 2.0222882755631137
+        d_star: 0.016266507363940308
+        best_single: 0.016266507363940308
+        pair_excess: -0.024268879233290797
+        structure: 2.0200798045329966
         kind: generator_null
       - name: cal-ff-gnull-r11
         seed: 9010
-        d_star: 0.2122302142357103
-        best_single: 0.2122302142357103
-        pair_excess: 0.005029930547451822
-        structure: 1.8218500543393028
+        d_star: 0.21322205329238486
+        best_single: 0.21322205329238486
+        pair_excess: -0.002547290785911316
+        structure: 1.8174793820027602
         kind: generator_null
       - name: cal-ff-gnull-r12
         seed: 9011
-        d_star: 0.3259011728268717
-        best_single: 0.3259011728268717
-        pair_excess: 0.015478520358983339
-        structure: 2.2481014281808025
+        d_star: 0.2957129541545286
+        best_single: 0.2957129541545286
+        pair_excess: -0.022270721840455976
+        structure: 2.2004325116536743
         kind: generator_null
       - name: cal-ff-gnull-r13
         seed: 9012
-        d_star: 0.26960233256293986
-        best_single: 0.26960233256293986
-        pair_excess: -0.08657602423716448
-        structure: 2.271958982603645
+        d_star: 0.2668468112162259
+        best_single: 0.2668468112162259
+        pair_excess: 0.04413386128239094
+        structure: 2.2665681869190175
         kind: generator_null
       - name: cal-ff-gnull-r14
         seed: 9013
-        d_star: 0.11563006639039608
-        best_single: 0.11563006639039608
-        pair_excess: 0.01634629251918196
-        structure: 2.4660849361020536
+        d_star: 0.11567550332477294
+        best_single: 0.11567550332477294
+        pair_excess: 0.015296191930309955
+        structure: 2.4650968012396755
         kind: generator_null
       - name: cal-ff-gnull-r15
         seed: 9014
-        d_star: 0.062913969187668
-        best_single: 0.062913969187668
-        pair_excess: -0.02543743157663747
-        structure: 1.8326602144668058
+        d_star: 0.30848518054599616
+        best_single: 0.30848518054599616
+        pair_excess: 0.017184152287907595
+        structure: 2.3301033113745673
         kind: generator_null
       - name: cal-ff-gnull-r16
         seed: 9015
-        d_star: 0.4161622297163068
-        best_single: 0.4161622297163068
-        pair_excess: -0.001966744104465623
-        structure: 2.291917882798244
+        d_star: 0.4158170733741654
+        best_single: 0.4158170733741654
+        pair_excess: -0.00301339840983883
+        structure: 2.2927863744745896
         kind: generator_null
       - name: cal-ff-gnull-r17
         seed: 9016
-        d_star: 0.2620859474603693
-        best_single: 0.2620859474603693
-        pair_excess: 0.014510835724818816
-        structure: 2.530032123072626
+        d_star: 0.2616866572609833
+        best_single: 0.2616866572609833
+        pair_excess: 0.015376156600821478
+        structure: 2.5313164447397574
         kind: generator_null
       - name: cal-ff-gnull-r18
         seed: 9017
-        d_star: 0.207138426622835
-        best_single: 0.207138426622835
-        pair_excess: 0.044744815900135126
-        structure: 2.0937511462975102
+        d_star: 0.20544376172296908
+        best_single: 0.20544376172296908
+        pair_excess: 0.0458781909386492
+        structure: 2.092191328358065
         kind: generator_null
       - name: cal-ff-gnull-r19
         seed: 9018
-        d_star: 0.5019597062073851
-        best_single: 0.5019597062073851
-        pair_excess: 0.026016806741161025
-        structure: 2.872239686092418
+        d_star: 0.5066892305634993
+        best_single: 0.5066892305634993
+        pair_excess: 0.021791087545527277
+        structure: 2.8728557117969995
         kind: generator_null
       - name: cal-ff-gnull-r20
         seed: 9019
-        d_star: 0.5104511548035915
-        best_single: 0.5104511548035915
-        pair_excess: -0.2009190923358517
-        structure: 2.8506769629364195
+        d_star: 0.5123421018953846
+        best_single: 0.5123421018953846
+        pair_excess: -0.21007754054000194
+        structure: 2.8587646380590197
         kind: generator_null
