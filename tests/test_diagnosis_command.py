@@ -66,6 +66,9 @@ def test_diagnose_command_writes_every_job_record_without_wall_times(diagnosed):
     best = max((c for c in diagnosis["details"]["candidates"] if "skipped" not in c), key=lambda c: c["reduction"])
     assert best["names"] == ["heel_pad_bottoming"] and best["reduction"] > 0.3
     assert " BW " in diagnosis["finding"]
+    # the residual is located on the fitted landing, and the finding names it
+    assert diagnosis["finding"].startswith(f"On {diagnosis['mismatch']['trial']}, the fitted landing, ")
+    assert diagnosis["mismatch"]["trial"] in diagnosis["details"]["fit_trials"]
     assert diagnosis["details"]["noise"]["plate_noise_n"] == pytest.approx(2.0, rel=0.2)
     for k in (1, 2, 3):
         assert (tmp_path / "diagnosis" / f"refit_{k}.json").exists()

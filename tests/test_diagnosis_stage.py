@@ -110,6 +110,7 @@ def test_one_landing_locates_the_residual_and_says_the_data_are_insufficient():
     assert held and all(value in (None, []) for value in held.values()), held
     # the finding: where, in sample; the clue, said not to be a finding; the remedy
     text = diagnosis["finding"]
+    assert text.startswith("On drop01, the fitted landing, the recorded vertical GRF ")
     assert "in-sample RMS error" in text and "held-out" not in text
     assert f"{mismatch['in_sample_rms_percent']:.1f} % of the peak" in text
     assert "ranks heel_pad_bottoming (" in text and "not a finding" in text

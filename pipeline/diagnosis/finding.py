@@ -53,7 +53,10 @@ def _values_text(name: str, values: dict) -> str:
 def mismatch_sentence(mismatch: dict) -> str:
     sign = mismatch["sign"]
     word = "exceeds" if sign > 0 else "falls below"
-    text = (f"The recorded vertical GRF {word} the model by up to {abs(mismatch['peak_bw']):.2f} BW between "
+    # the location is the fitted landing's residual, the RMS quoted beside it the held-out landings':
+    # name the landing, so the two are not read as one
+    where = f"On {mismatch['trial']}, the fitted landing, the" if mismatch.get("trial") else "The"
+    text = (f"{where} recorded vertical GRF {word} the model by up to {abs(mismatch['peak_bw']):.2f} BW between "
             f"{1000 * mismatch['start_s']:.0f} and {1000 * mismatch['end_s']:.0f} ms")
     if mismatch.get("held_out_rms_percent") is not None:
         text += (f" (held-out RMS error {mismatch['held_out_rms_percent']:.1f} % of the peak over "
