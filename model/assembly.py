@@ -25,6 +25,8 @@ bones (d = 0, d' = 0).
 from __future__ import annotations
 
 import math
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import numpy as np
@@ -34,6 +36,8 @@ from model.parameters import ModelParameters
 
 # a contact point this far below the ground at touchdown is rounding, not a mistake
 _GROUND_TOLERANCE_M = 1e-9
+# assemblies kept for reuse (``assembly_of``): a fit's trials and variants, and a diagnosis's few body plans
+_CACHED_ASSEMBLIES = 32
 
 
 @dataclass(frozen=True)
@@ -224,3 +228,34 @@ class Assembly:
             start = 2 + self.n_chain + 3 * (index - self.n_chain)
             com, theta = self.q0[start:start + 2], self.q0[start + 2]
         return com + along * unit_axis(theta) + transverse * unit_transverse(theta)
+
+
+_assemblies: OrderedDict = OrderedDict()
+_assemblies_lock = threading.Lock()
+
+
+def _initial_key(initial) -> tuple:
+    return (tuple(initial.angles_rad.items()), tuple(initial.angular_velocities_rad_per_s.items()),
+            initial.first_contact, initial.com_velocity_m_per_s, initial.drop_height_m)
+
+
+def assembly_of(params: ModelParameters, variant: str) -> Assembly:
+    """``Assembly(params, variant)``, reused for a set that differs from one built before only in
+    its components' constants (a fit's and a diagnosis's candidate sets: model.addresses.updated
+    keeps the body plan and variants of the set it starts from). What an assembly reads is the
+    key: the body plan and variants (the same objects), gravity, the touchdown state (by value)
+    and the components' ground points (the touchdown check). Saves about 0.15 ms a landing, half
+    of ``pack``. The cache holds the plan it was built from, so an id cannot be reused while cached."""
+    key = (id(params.plan), id(params.variants), variant, params.gravity_m_per_s2, _initial_key(params.initial),
+           tuple(point for c in params.components for point in c.ground_points))
+    with _assemblies_lock:
+        hit = _assemblies.get(key)
+        if hit is not None and hit[0] is params.plan and hit[1] is params.variants:
+            _assemblies.move_to_end(key)
+            return hit[2]
+    built = Assembly(params, variant)
+    with _assemblies_lock:
+        _assemblies[key] = (params.plan, params.variants, built)
+        while len(_assemblies) > _CACHED_ASSEMBLIES:
+            _assemblies.popitem(last=False)
+    return built

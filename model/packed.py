@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from model.assembly import Assembly
+from model.assembly import Assembly, assembly_of
 from model.components.gravity import Gravity
 from model.components.registry import OBSERVER_KINDS
 from model.errors import ParameterError
@@ -62,7 +62,7 @@ def pack(params: ModelParameters, /, *, variant: str = "wobbling",
     """Build the arrays for ``variant``; ``locked_coordinates`` names coordinates
     (see Assembly.coordinate_names) held at their initial value (q'' = 0; a test
     and soft-tissue-test convenience, e.g. holding a bone still)."""
-    assembly = Assembly(params, variant)
+    assembly = assembly_of(params, variant)
     packed = [Gravity(params.gravity_m_per_s2).pack(assembly)]
     for component in params.components:
         item = component.pack(assembly)

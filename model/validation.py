@@ -31,6 +31,9 @@ def only_keys(value: Mapping, path: str, allowed, required=()) -> None:
 
 def number(value, path: str, *, sign: str = "any") -> float:
     """A finite float; ``sign`` is "any", "positive" or "non-negative"."""
+    if type(value) is float and math.isfinite(value) and (
+            sign == "any" or value > 0.0 or (sign == "non-negative" and value == 0.0)):
+        return value                   # the common case, first: a parse checks hundreds of numbers
     description = {"any": "a finite number", "positive": "a positive number",
                    "non-negative": "a non-negative number"}[sign]
     if isinstance(value, str):

@@ -235,6 +235,33 @@ def test_a_component_address_parses_only_its_component_and_equals_a_whole_parse(
                 np.testing.assert_array_equal(mine, theirs, err_msg=address)
 
 
+def test_a_reused_assembly_is_the_one_a_fresh_build_gives():
+    """pack reuses the assembly of a set whose components alone changed; what it packs (every
+    array and the touchdown state) equals a build from scratch, and a set with another touchdown
+    state, body or gravity gets an assembly of its own."""
+    import numpy as np
+
+    from model.assembly import Assembly, assembly_of
+    from model.packed import pack
+
+    params = parse_parameters(seed_mapping())
+    stiffer = updated(params, values={"heel.normal.a": 2.0 * parameter_value(params, "heel.normal.a")})
+    assert assembly_of(stiffer, "wobbling") is assembly_of(params, "wobbling")
+    fresh = Assembly(stiffer, "wobbling")
+    np.testing.assert_array_equal(pack(stiffer).y0, np.concatenate([fresh.q0, fresh.qd0, pack(stiffer).y0[30:]]))
+    whole = parse_parameters(stiffer.to_mapping())          # another plan object: built anew
+    for mine, theirs in zip(pack(stiffer).arrays + (pack(stiffer).y0,), pack(whole).arrays + (pack(whole).y0,)):
+        np.testing.assert_array_equal(mine, theirs)
+    initial = params.initial.to_mapping()
+    later = params.with_initial({**initial, "angles_deg": {**initial["angles_deg"], "trunk": -160.0}})
+    heavier = updated(params, values={"shank.mass_kg": 4.0})
+    for other in (later, heavier, updated(params, values={"gravity_m_per_s2": 9.0})):
+        assert assembly_of(other, "wobbling") is not assembly_of(params, "wobbling")
+        np.testing.assert_array_equal(pack(other).y0[:30], np.concatenate(
+            [Assembly(other, "wobbling").q0, Assembly(other, "wobbling").qd0]))
+    assert not np.array_equal(pack(later).y0, pack(params).y0)
+
+
 def test_an_address_stays_valid_when_other_components_come_and_go():
     mapping = seed_mapping()
     before = parse_parameters(mapping)
