@@ -114,8 +114,8 @@ def batch_profile(params, size: int, repeats: int) -> dict:
     args = (DEFAULT_RTOL, DEFAULT_ATOL, 1e-3, 200_000)
     from concurrent.futures import ThreadPoolExecutor
 
-    def adaptive(y0s):              # no set replays steps
-        return np.zeros((0, 0)), np.zeros(y0s.shape[0], dtype=np.int64)
+    def adaptive(y0s):              # no set replays steps; every observation
+        return np.zeros((0, 0)), np.zeros(y0s.shape[0], dtype=np.int64), False
 
     def kernel(stacked, y0s, threads):
         if threads == 1:

@@ -116,17 +116,18 @@ def _solve_spd(matrix, rhs):
     return True
 
 
-@njit(cache=True)
-def derivatives(t, y, model, work, dy):
-    """Fill dy = dy/dt; returns False if the mass matrix is not positive definite."""
-    chain_mass, chain_inertia, chain_vec, free_mass, free_inertia = model[0], model[1], model[2], model[3], model[4]
-    kinds, params, state_start, state_count, out_start, out_count, locked = (
-        model[5], model[6], model[7], model[8], model[9], model[10], model[11])
+@njit(cache=True, inline="always")
+def _forces(t, y, model, work, dy):
+    """The first half of ``derivatives``: the kinematics of y (work's positions, velocities,
+    biases and Jacobians) and every component's wrench, outputs, energy and own state rates
+    (with the dissipated energy's rate, dy's last entry)."""
+    chain_mass, chain_vec, free_mass = model[0], model[2], model[3]
+    kinds, params, state_start, state_count, out_start, out_count = (
+        model[5], model[6], model[7], model[8], model[9], model[10])
     pos, vel, bias, jac, wrench, mass, gen, out, energy, trig = work
     nc = chain_mass.shape[0]
     nf = free_mass.shape[0]
     nq = 2 + nc + 3 * nf
-    nqc = 2 + nc
     q = y[0:nq]
     qd = y[nq:2 * nq]
     _kinematics(q, qd, chain_vec, nc, nf, pos, vel, bias, jac, trig)
@@ -144,6 +145,27 @@ def derivatives(t, y, model, work, dy):
         energy[k] = e
         nonconservative_power += pw
     dy[y.shape[0] - 1] = -nonconservative_power       # energy removed so far
+
+
+@njit(cache=True)
+def forces(t, y, model, work, dy):
+    """``derivatives`` without the equations of motion: what the components write (their
+    outputs, e.g. the GRF, and the body states in work), for an output sample whose
+    accelerations are not needed. The same arithmetic as ``derivatives``, so the same numbers."""
+    _forces(t, y, model, work, dy)
+
+
+@njit(cache=True)
+def derivatives(t, y, model, work, dy):
+    """Fill dy = dy/dt; returns False if the mass matrix is not positive definite."""
+    chain_mass, chain_inertia, free_mass, free_inertia, locked = model[0], model[1], model[3], model[4], model[11]
+    pos, vel, bias, jac, wrench, mass, gen, out, energy, trig = work
+    nc = chain_mass.shape[0]
+    nf = free_mass.shape[0]
+    nq = 2 + nc + 3 * nf
+    nqc = 2 + nc
+    qd = y[nq:2 * nq]
+    _forces(t, y, model, work, dy)
     # chain: M q'' = sum J^T (W - m bias)
     mass[:, :] = 0.0
     gen[:] = 0.0

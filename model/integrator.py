@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 from model.dynamics import derivatives, make_workspace, settle_states
-from model.observables import observe
+from model.observables import observe, observe_forces
 
 STATUS_MESSAGES = {1: "integration failed: step size underflow",
                    2: "integration failed: too many steps",
@@ -246,11 +246,13 @@ def _one_set(models, s):
 
 
 @njit(cache=True, nogil=True)
-def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, replay_steps, replay_counts):
+def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, replay_steps, replay_counts,
+                    forces_only):
     """``integrate`` (or ``replay_or_integrate`` on the first replay_counts[s] entries of
     replay_steps[s], where that count is positive) then ``observe`` for a tuple
     of stacked model arrays (leading axis = parameter set); replay_steps may
-    have no rows when no set replays. Returns the accepted steps of every set,
+    have no rows when no set replays. ``forces_only``: ``observe_forces`` instead, and
+    the arrays it does not fill have no sets. Returns the accepted steps of every set,
     padded with zeros, and their counts. Runs without the GIL, so callers can
     spread chunks over threads (a numba prange would compile everything twice)."""
     n_sets = y0s.shape[0]
@@ -259,13 +261,14 @@ def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, repla
     status = np.zeros(n_sets, dtype=np.int64)
     steps = np.zeros(n_sets, dtype=np.int64)
     shapes = observe(_one_set(models, 0), t_out[:1], y0s[:1])      # only for the output shapes
+    full = 0 if forces_only else n_sets
     positions = np.empty((n_sets, n_out) + shapes[0].shape[1:])
     velocities = np.empty((n_sets, n_out) + shapes[1].shape[1:])
     outputs = np.empty((n_sets, n_out, shapes[2].shape[1]))
-    energies = np.empty((n_sets, n_out, shapes[3].shape[1]))
-    kinetic = np.empty((n_sets, n_out))
-    reactions = np.empty((n_sets, n_out, shapes[5].shape[1]))
-    residual = np.empty((n_sets, n_out, 2))
+    energies = np.empty((full, n_out, shapes[3].shape[1]))
+    kinetic = np.empty((full, n_out))
+    reactions = np.empty((full, n_out, shapes[5].shape[1]))
+    residual = np.empty((full, n_out, 2))
     output_max = np.empty((n_sets, shapes[2].shape[1]))
     step_sizes = np.zeros((n_sets, 256))
     step_counts = np.zeros(n_sets, dtype=np.int64)
@@ -287,6 +290,12 @@ def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, repla
         y_out[s] = result
         status[s] = code
         steps[s] = count
+        if forces_only:
+            seen_forces = observe_forces(model, t_out, result)
+            positions[s] = seen_forces[0]
+            velocities[s] = seen_forces[1]
+            outputs[s] = seen_forces[2]
+            continue
         seen = observe(model, t_out, result)
         positions[s] = seen[0]
         velocities[s] = seen[1]

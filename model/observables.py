@@ -3,13 +3,15 @@
 For each stored state: body positions and velocities, the component outputs
 (GRF parts, torques), the energy stored per component, kinetic energy, and the
 joint reaction forces from Newton-Euler on the solved accelerations.
+``observe_forces`` gives the first three alone (what the fit's residuals read: the GRF and
+the body angles), without solving the equations of motion at each sample; the same numbers.
 """
 from __future__ import annotations
 
 import numpy as np
 from numba import njit
 
-from model.dynamics import derivatives, joint_reactions, kinetic_energy, make_workspace
+from model.dynamics import derivatives, forces, joint_reactions, kinetic_energy, make_workspace
 
 
 @njit(cache=True, nogil=True)
@@ -44,3 +46,24 @@ def observe(model, t_out, y_out):
         reactions[s] = joint
         top_residual[s, 0], top_residual[s, 1] = top
     return positions, velocities, outputs, energies, kinetic, reactions, top_residual
+
+
+@njit(cache=True, nogil=True)
+def observe_forces(model, t_out, y_out):
+    """(positions, velocities, outputs) of ``observe``, from the components alone."""
+    n_samples, n = y_out.shape
+    work = make_workspace(model)
+    nb = model[0].shape[0] + model[3].shape[0]
+    positions = np.full((n_samples, nb, 3), np.nan)
+    velocities = np.full((n_samples, nb, 3), np.nan)
+    outputs = np.full((n_samples, work[7].shape[0]), np.nan)
+    dy = np.empty(n)
+    for s in range(n_samples):
+        y = y_out[s]
+        if not np.all(np.isfinite(y)):
+            continue
+        forces(t_out[s], y, model, work, dy)
+        positions[s] = work[0][:, :3]
+        velocities[s] = work[1]
+        outputs[s] = work[7]
+    return positions, velocities, outputs

@@ -61,7 +61,7 @@ def ground_force_sums(result) -> tuple:
     about the origin (sum of fy * x) [N m], and the contact sum x, y [N], at every output
     sample. The fit stage reads these without building the whole table."""
     names = result.packed.output_names
-    outputs = result.observed[2]
+    outputs = result.component_outputs
     components = result.packed.components
     shares = [c.ground_force for c in components if c.ground_force is not None]
     zero = np.zeros(len(result.time_from_touchdown_s))

@@ -68,9 +68,23 @@ class SimulationResult:
         self.steps = int(steps)
         self.step_sizes = np.zeros(0) if step_sizes is None else step_sizes
         self.output_max = output_max
-        self.observed = observe(packed.arrays, t_out, y_out) if observed is None else observed
+        # every observation (model.observables.observe), or the batch's forces only (its first three)
+        self._observed = observe(packed.arrays, t_out, y_out) if observed is None else observed
         self.flags = tuple(self._flags(status))
         self.ok = not self.flags
+
+    @property
+    def observed(self) -> tuple:
+        """model.observables.observe at every output sample: positions, velocities, component
+        outputs, energies, kinetic energy, joint reactions, the top body's residual."""
+        if len(self._observed) < 7:
+            self._observed = observe(self.packed.arrays, self.time_from_touchdown_s, self.states)
+        return self._observed
+
+    @property
+    def component_outputs(self) -> np.ndarray:
+        """Every component output slot at every output sample (n, slots), named by ``packed.output_names``."""
+        return self._observed[2]
 
     def _flags(self, status: int):
         if status:
@@ -93,7 +107,7 @@ class SimulationResult:
         if body not in self.params.bodies:
             raise ParameterError("body", f"a body, one of {list(self.params.bodies)}", repr(body))
         index, along, transverse = self.packed.assembly.placement[body]
-        carrier = self.observed[0][:, index, :]
+        carrier = self._observed[0][:, index, :]
         return np.column_stack([frame_point(carrier[:, :2], carrier[:, 2], along, transverse), carrier[:, 2]])
 
     def point_trajectory(self, body: str, along_m: float, transverse_m: float) -> np.ndarray:
@@ -175,7 +189,7 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
                    output_rate_hz: float = 1200.0, rtol: float = DEFAULT_RTOL,
                    atol: float = DEFAULT_ATOL, max_step_s: float = 1e-3,
                    max_steps: int = 200_000, threads: int | None = None,
-                   replay_steps=None) -> list[SimulationResult]:
+                   replay_steps=None, forces_only: bool = False) -> list[SimulationResult]:
     """``simulate`` for many parameter sets, run in parallel threads (default: one per CPU).
 
     The sets are packed one by one in this thread (Python, on the GIL) while
@@ -186,6 +200,9 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
     in its chunk, so the results do not depend on the chunking. Tables are
     built only when a result's ``.table`` is read. ``replay_steps``: one entry per
     set, step sizes [s] to replay (as in ``simulate``) or None for adaptive steps.
+    ``forces_only``: the kernel observes the component outputs and body states alone (the
+    GRF and the angles a fit reads; the equations of motion are not solved again at each
+    output sample), and the rest of a result's observation is made when first read.
     """
     threads = max(1, int(threads or os.cpu_count() or 1))
     t_out = _output_times(duration_s, output_rate_hz)
@@ -209,7 +226,7 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
             if counts[row]:
                 steps[row, :counts[row]] = replay_steps[i]
         return indices, integrate_batch(stacked, y0s, t_out, float(rtol), float(atol),
-                                        float(max_step_s), int(max_steps), steps, counts)
+                                        float(max_step_s), int(max_steps), steps, counts, bool(forces_only))
 
     announce_compile(integrate_batch)
     futures, pending = [], {}
@@ -232,6 +249,7 @@ def simulate_batch(params_list, /, *, variant: str = "wobbling", duration_s: flo
             for j, i in enumerate(indices):
                 results[i] = SimulationResult(packed[i], sets[i], variant, t_out, y_out[j],
                                               int(status[j]), int(steps[j]), output_max[j],
-                                              observed=tuple(array[j] for array in observed),
+                                              observed=tuple(array[j] for array in
+                                                             (observed[:3] if forces_only else observed)),
                                               step_sizes=sizes[j, :counts[j]].copy())
     return results

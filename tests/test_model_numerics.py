@@ -151,6 +151,26 @@ def test_batch_matches_single_runs():
     assert peaks[0] < peaks[1] < peaks[2]                 # a stiffer pad, a higher peak
 
 
+
+def test_a_batch_that_observes_the_forces_only_gives_the_same_numbers():
+    """forces_only (what a fit reads): the GRF and every body's pose equal those of the full
+    observation exactly, and the rest of the observation, made when first read, equals it too."""
+    from model.library import ENTRIES, apply_all
+    from model.results_table import ground_force_sums
+
+    sets = [parse_parameters(seed_mapping()), parse_parameters(apply_all(seed_mapping(), {n: {} for n in ENTRIES}))]
+    full = simulate_batch(sets, duration_s=0.04, output_rate_hz=4800.0)
+    lean = simulate_batch(sets, duration_s=0.04, output_rate_hz=4800.0, forces_only=True)
+    for params, a, b in zip(sets, full, lean):
+        for mine, theirs in zip(ground_force_sums(b), ground_force_sums(a)):
+            np.testing.assert_array_equal(mine, theirs)
+        for body in params.bodies:
+            np.testing.assert_array_equal(b.pose(body), a.pose(body))
+        assert len(b._observed) == 3 and len(a._observed) == 7      # neither read made the rest
+        for mine, theirs in zip(b.observed, a.observed):
+            np.testing.assert_array_equal(mine, theirs)
+        assert b.table.equals(a.table)
+
 @pytest.mark.parametrize("variant", ("wobbling", "rigid"))
 def test_joint_positions_keep_segment_lengths(variant):
     """Reported joint centres stay one bone length apart at every sample."""

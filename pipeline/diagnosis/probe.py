@@ -65,7 +65,7 @@ def score(residual, response, project) -> dict:
 def simulate_sets(param_sets, trials, *, duration_s: float, rate_hz: float, variant: str = "wobbling") -> list:
     """[(fit columns, ModelParameters) per trial] for every parameter set (one batch)."""
     sets = [p.with_initial(t.initial) for p in param_sets for t in trials]
-    results = simulate_batch(sets, variant=variant, duration_s=duration_s, output_rate_hz=rate_hz)
+    results = simulate_batch(sets, variant=variant, duration_s=duration_s, output_rate_hz=rate_hz, forces_only=True)
     cells = [(fit_columns(r), s) for r, s in zip(results, sets)]
     return [cells[i * len(trials):(i + 1) * len(trials)] for i in range(len(param_sets))]
 

@@ -156,7 +156,7 @@ class _Problem:
         tables = [[None] * len(self.trials) for _ in units]
         results = simulate_batch(sets, variant=self.objective.variant, duration_s=self.duration_s,
                                  output_rate_hz=self.output_rate_hz, threads=self.threads,
-                                 replay_steps=[replay[j] for _, j in where]) if sets else []
+                                 replay_steps=[replay[j] for _, j in where], forces_only=True) if sets else []
         for (i, j), candidate_set, result in zip(where, sets, results):
             if not np.all(np.isfinite(result.states)):
                 self.failures += 1

@@ -87,7 +87,8 @@ def _simulate(sets):
     good = [i for i, s in enumerate(sets) if s is not None]
     full = np.full((len(sets), 2), np.nan)
     if good:
-        full[good] = _outputs(simulate_batch([sets[i] for i in good], duration_s=0.1, output_rate_hz=2400.0))
+        full[good] = _outputs(simulate_batch([sets[i] for i in good], duration_s=0.1, output_rate_hz=2400.0,
+                                                   forces_only=True))
     return full
 
 
