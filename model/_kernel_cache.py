@@ -7,7 +7,7 @@ stale machine code. Keying the cache folder on every ``model/**/*.py`` makes
 any edit start a fresh cache (one recompile), and stale folders are removed.
 The candidate physics library (``model/library/``) compiles nothing: editing an
 extension or its written signature does not cost a recompile.
-This must run before the first ``@njit(cache=True)`` is applied. It does not
+This must run before the first ``@njit(cache=True, error_model="numpy")`` is applied. It does not
 import numba itself (numba reads the variable when it is imported), so that
 ``import model.errors`` stays cheap for the pipeline.
 

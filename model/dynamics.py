@@ -32,7 +32,7 @@ from numba import njit
 from model.components.registry import apply_component, apply_observer, is_observer, settle_component
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def make_workspace(model):
     nc = model[0].shape[0]
     nb = nc + model[3].shape[0]
@@ -46,7 +46,7 @@ def make_workspace(model):
             np.zeros(ncomp), np.zeros(2 * nc))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _kinematics(q, qd, chain_vec, nc, nf, pos, vel, bias, jac, trig):
     for j in range(nc):
         trig[2 * j] = math.sin(q[2 + j])
@@ -87,7 +87,7 @@ def _kinematics(q, qd, chain_vec, nc, nf, pos, vel, bias, jac, trig):
         pos[nc + k, 4] = math.cos(q[start + 2])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _solve_spd(matrix, rhs):
     """Cholesky solve in place (matrix is overwritten); returns False if not SPD."""
     n = rhs.shape[0]
@@ -116,7 +116,7 @@ def _solve_spd(matrix, rhs):
     return True
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _forces(t, y, model, work, dy):
     """The first half of ``derivatives``: the kinematics of y (work's positions, velocities,
     biases and Jacobians) and every component's wrench, outputs, energy and own state rates
@@ -147,7 +147,7 @@ def _forces(t, y, model, work, dy):
     dy[y.shape[0] - 1] = -nonconservative_power       # energy removed so far
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def forces(t, y, model, work, dy):
     """``derivatives`` without the equations of motion: what the components write (their
     outputs, e.g. the GRF, and the body states in work), for an output sample whose
@@ -155,7 +155,7 @@ def forces(t, y, model, work, dy):
     _forces(t, y, model, work, dy)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def derivatives(t, y, model, work, dy):
     """Fill dy = dy/dt; returns False if the mass matrix is not positive definite."""
     chain_mass, chain_inertia, free_mass, free_inertia, locked = model[0], model[1], model[3], model[4], model[11]
@@ -203,7 +203,7 @@ def derivatives(t, y, model, work, dy):
     return ok
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def settle_states(model, work, pos0, vel0, h, y):
     """Let components update their own states in y in place after an accepted
     step of h [s]; (pos0, vel0) are the body states at the step start and
@@ -220,7 +220,7 @@ def settle_states(model, work, pos0, vel0, h, y):
     return changed
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def joint_reactions(model, work, qdd, reactions):
     """Force the proximal chain body exerts on the distal one at each joint [N]
     (lab frame): F_i = m_i a_i - W_i + F_(i-1), F_(-1) = 0, for i = 0..nc-2.
@@ -245,7 +245,7 @@ def joint_reactions(model, work, qdd, reactions):
     return below_x, below_y
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def kinetic_energy(model, work, y):
     """1/2 sum(m v^2 + I w^2) over all bodies, from the last kinematics pass [J]."""
     chain_mass, chain_inertia, free_mass, free_inertia = model[0], model[1], model[3], model[4]

@@ -43,7 +43,7 @@ B1, B3, B4, B5, B6 = 35 / 384, 500 / 1113, 125 / 192, -2187 / 6784, 11 / 84
 E1, E3, E4, E5, E6, E7 = 71 / 57600, -71 / 16695, 71 / 1920, -17253 / 339200, 22 / 525, -1 / 40
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _start(model, y0, t_out):
     """Workspace, the stage slopes k1..k7 (k1 at the start), the stage and end states of a
     step, the state, the outputs (the first row filled when ok), the outputs' maxima and the body
@@ -62,7 +62,7 @@ def _start(model, y0, t_out):
             work[0].copy(), work[1].copy(), ok)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work):
     """One Dormand-Prince step of h from (t, y) with slope k1: y_new and its slope k7 (FSAL).
     Returns False if the mass matrix at y_new is not positive definite."""
@@ -87,7 +87,7 @@ def _step(t, h, y, k1, k2, k3, k4, k5, k6, k7, stage, y_new, model, work):
     return derivatives(t + h, y_new, model, work, k7)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _error_norm(h, y, y_new, k1, k3, k4, k5, k6, k7, rtol, atol):
     """RMS of the step's local error estimate (5th minus 4th order), scaled by atol + rtol |y|."""
     n = y.shape[0]
@@ -99,7 +99,7 @@ def _error_norm(h, y, y_new, k1, k3, k4, k5, k6, k7, rtol, atol):
     return math.sqrt(total / n)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _accept(t, h, y, y_new, k1, k7, t_out, y_out, next_out, output_max, model, work, pos0, vel0):
     """Take the step (t, y) -> (t + h, y_new): the output samples it spans (cubic Hermite),
     the outputs' running maxima, the components' own states. Returns the next output index."""
@@ -131,7 +131,7 @@ def _accept(t, h, y, y_new, k1, k7, t_out, y_out, next_out, output_max, model, w
     return next_out
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
     """Integrate from t_out[0]; returns (y_out (n_out, n), status, n_steps,
     output_max, step_sizes): output_max is the largest value of each component
@@ -186,7 +186,7 @@ def integrate(model, y0, t_out, rtol, atol, max_step_s, max_steps):
     return y_out, status, steps, output_max, accepted[:n_accepted]
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def replay(model, y0, t_out, step_sizes, rtol, atol, error_limit):
     """Integrate with the given step sizes, in order and without step control; the same
     outputs as ``integrate``. A parameter set replayed on another set's accepted steps
@@ -228,7 +228,7 @@ def replay(model, y0, t_out, step_sizes, rtol, atol, error_limit):
     return y_out, status, steps, output_max, largest
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def replay_or_integrate(model, y0, t_out, step_sizes, rtol, atol, max_step_s, max_steps):
     """``replay`` on ``step_sizes``; where those steps do not suit the set (status 5), or it
     fails on them, ``integrate`` with adaptive steps of its own. Returns what ``integrate`` does."""
@@ -238,14 +238,14 @@ def replay_or_integrate(model, y0, t_out, step_sizes, rtol, atol, max_step_s, ma
     return y_out, status, steps, output_max, step_sizes.copy()
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _one_set(models, s):
     """The ``model`` tuple of parameter set s from the stacked arrays of ``integrate_batch``."""
     return (models[0][s], models[1][s], models[2][s], models[3][s], models[4][s], models[5][s],
             models[6][s], models[7][s], models[8][s], models[9][s], models[10][s], models[11][s])
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def integrate_batch(models, y0s, t_out, rtol, atol, max_step_s, max_steps, replay_steps, replay_counts,
                     forces_only):
     """``integrate`` (or ``replay_or_integrate`` on the first replay_counts[s] entries of

@@ -14,7 +14,7 @@ from numba import njit
 from model.dynamics import derivatives, forces, joint_reactions, kinetic_energy, make_workspace
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def observe(model, t_out, y_out):
     n_samples, n = y_out.shape
     work = make_workspace(model)
@@ -48,7 +48,7 @@ def observe(model, t_out, y_out):
     return positions, velocities, outputs, energies, kinetic, reactions, top_residual
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, error_model="numpy", nogil=True)
 def observe_forces(model, t_out, y_out):
     """(positions, velocities, outputs) of ``observe``, from the components alone."""
     n_samples, n = y_out.shape

@@ -151,7 +151,7 @@ class Contact(Component):
                      f"compression beyond pad thickness: contact {self.label}"),))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     body = int(p[0])
     px, py, vx, vy, wx, wy = body_point(pos, vel, body, p[1], p[2])
@@ -195,14 +195,14 @@ def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     return energy, ft * vx + (fn - elastic) * vy
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _hermite(z0, dz0, z1, dz1, h, f):
     """Cubic Hermite interpolant at fraction f of a step of h [s]."""
     return ((1.0 + 2.0 * f) * (1.0 - f) ** 2 * z0 + f * (1.0 - f) ** 2 * h * dz0
             + f * f * (3.0 - 2.0 * f) * z1 + f * f * (f - 1.0) * h * dz1)
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def _point_along_step(p, pos0, vel0, pos1, vel1, h, f):
     """The contact point (x, y) [m] at fraction f of the step, from the cubic
     Hermite of its body's COM and angle (values and rates at both ends)."""
@@ -214,7 +214,7 @@ def _point_along_step(p, pos0, vel0, pos1, vel1, h, f):
     return x + p[1] * s + p[2] * c, y + p[1] * c - p[2] * s
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def settle(p, pos0, vel0, pos1, vel1, h, xs):
     """After an accepted step of h [s] from body state (pos0, vel0) to (pos1, vel1):
     a point in the air takes its touch point along; a point that touched down

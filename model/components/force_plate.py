@@ -73,7 +73,7 @@ class ForcePlate(Component):
             measured_ground_force=(f"{prefix}_fx_n", f"{prefix}_fy_n", f"{prefix}_moment_n_m"))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _second_order(u, x, v, response_time, damping):
     """(output, dx, dv) of x'' + 2 zeta w x' + w^2 x = w^2 u, w = 1 / response_time; an ideal stage at 0."""
     if response_time == 0.0:
@@ -82,7 +82,7 @@ def _second_order(u, x, v, response_time, damping):
     return x, v, w * w * (u - x) - 2.0 * damping * w * v
 
 
-@njit(cache=True)
+@njit(cache=True, error_model="numpy")
 def observe(p, t, outputs, xs, dxs, out):
     """Read the ground-force shares from ``outputs`` (slots packed after the
     three stage constants: count, then fx, fy, x slot per share), filter, write ``out``."""
@@ -100,7 +100,7 @@ def observe(p, t, outputs, xs, dxs, out):
     _channel(moment, 2, p, xs, dxs, out)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def _channel(u, channel, p, xs, dxs, out):
     """Plate then amplifier for one channel: states xs[4 channel : 4 channel + 4]."""
     s = 4 * channel

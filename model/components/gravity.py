@@ -23,7 +23,7 @@ class Gravity:
                                energy="potential")
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     g = p[0]
     energy = 0.0

@@ -31,7 +31,7 @@ import numpy as np
 from numba import njit
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def body_point(pos, vel, body, along, transverse):
     """Lab position and velocity of a body-frame point, and d(point - COM)/d(angle).
 
@@ -55,7 +55,7 @@ def body_states(pose) -> np.ndarray:
     return np.column_stack([pose, np.sin(pose[:, 2]), np.cos(pose[:, 2])])
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def add_point_force(wrench, body, fx, fy, wx, wy):
     """Apply force (fx, fy) [N] at a point with d(point - COM)/d(angle) = (wx, wy);
     its clockwise moment about the COM is F . (wx, wy)."""

@@ -45,7 +45,7 @@ def parse_component(value, path: str, *, label: str, plan):
     return COMPONENT_TYPES[type_name].from_mapping(value, path, label=label, plan=plan)
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def apply_component(kind, p, t, pos, vel, xs, wrench, dxs, out):
     """Run the kernel of component ``kind``; returns (energy_j, nonconservative_power_w)."""
     if kind == gravity.KIND:
@@ -61,12 +61,12 @@ def apply_component(kind, p, t, pos, vel, xs, wrench, dxs, out):
     raise ValueError("unknown component kind: stale numba cache? run: python -m model clear-cache")
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def is_observer(kind):
     return kind == force_plate.KIND
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def apply_observer(kind, p, t, outputs, xs, dxs, out):
     """Run the observer ``kind``: it reads every component output in ``outputs``
     (written by the force components this call) and writes its own ``out``."""
@@ -76,7 +76,7 @@ def apply_observer(kind, p, t, outputs, xs, dxs, out):
     raise ValueError("unknown observer kind: stale numba cache? run: python -m model clear-cache")
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def settle_component(kind, p, pos0, vel0, pos1, vel1, h, xs):
     """Discrete update of a component's own states after an accepted integrator
     step of h [s] from body state (pos0, vel0) to (pos1, vel1): a hybrid event

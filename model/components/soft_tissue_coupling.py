@@ -97,7 +97,7 @@ class SoftTissueCoupling(Component):
             couples=(bone.name, self.body))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     bone = int(p[0])
     soft = int(p[1])

@@ -116,13 +116,13 @@ class TorqueGenerator(Component):
             outputs=(f"torque_{self.joint}_n_m",))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def wrap_angle(angle):
     """Wrap to (-pi, pi] [rad]."""
     return angle - 2.0 * math.pi * math.ceil((angle - math.pi) / (2.0 * math.pi))
 
 
-@njit(cache=True, inline="always")
+@njit(cache=True, error_model="numpy", inline="always")
 def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     proximal = int(p[0])
     distal = int(p[1])
