@@ -89,7 +89,8 @@ def _kinematics(q, qd, chain_vec, nc, nf, pos, vel, bias, jac, trig):
 
 @njit(cache=True, error_model="numpy", inline="always")
 def _solve_spd(matrix, rhs):
-    """Cholesky solve in place (matrix is overwritten); returns False if not SPD."""
+    """Cholesky solve in place (matrix is overwritten; only its lower triangle is read);
+    returns False if not SPD."""
     n = rhs.shape[0]
     for j in range(n):
         s = matrix[j, j]
@@ -176,7 +177,7 @@ def derivatives(t, y, model, work, dy):
             if j0a == 0.0 and j1a == 0.0:
                 continue
             gen[a] += j0a * (wrench[i, 0] - m * bias[i, 0]) + j1a * (wrench[i, 1] - m * bias[i, 1])
-            for b in range(nqc):
+            for b in range(a + 1):               # the lower triangle: all _solve_spd reads
                 mass[a, b] += m * (j0a * jac[i, 0, b] + j1a * jac[i, 1, b])
         mass[2 + i, 2 + i] += chain_inertia[i]
         gen[2 + i] += wrench[i, 2]
