@@ -21,7 +21,7 @@ from pipeline.fit.problem import LINEAR, FreeParameter, Objective, TrialData
 from pipeline.errors import InputError
 from pipeline.fit.residuals import PENALTY, segment_angles_deg, track_residuals
 from pipeline.fit.sensitivity import late_peak_finding, one_at_a_time, sensitivity_items
-from pipeline.fit.staged import StagedOptions, angles_after, staged_fit, track_fields
+from pipeline.fit.staged import StagedOptions, angles_after, coupling_parameters, own_pads, staged_fit, track_fields
 from pipeline.fit.uncertainty import bootstrap, correlation_length
 from pathlib import Path
 
@@ -339,6 +339,41 @@ def test_a_forefoot_landing_fits_its_rotation_onto_the_heel(seed):
     assert np.sqrt(np.mean((foot - trial.angle_track_deg["foot"]) ** 2)) < 1.0
     first_heel = lambda table: float(np.min(table["time_from_touchdown_s"][table["contact_heel_fy_n"] > 0]))  # noqa: E731
     assert first_heel(fitted) == pytest.approx(first_heel(fine), abs=1e-3)
+
+
+def test_a_forefoot_landing_fits_each_pad_on_its_own(seed):
+    """Round trip: a forefoot-first landing on a metatarsal pad half as stiff (a) and 0.7 as damped
+    (c) as the heel's. Fitted with a pad each (the default for landings that are not heel-first),
+    both metatarsal constants come back within two bootstrap standard deviations and the GRF within
+    its noise; tied to the heel's, the best single pair leaves a misfit several times larger. The
+    couplings and torques are held at the truth: this tests the pads' parameters, not the staging."""
+    start, truth, initial = _forefoot_first(seed)
+    truth = updated(truth, values={"metatarsal_heads.normal.a": 0.5 * 9.23e9,
+                                   "metatarsal_heads.normal.c": 0.7 * 2.0e5})
+    _, trial = _track_trial(truth, initial)
+    start = updated(truth, values={"metatarsal_heads.normal.a": 9.23e9, "metatarsal_heads.normal.c": 2.0e5})
+    heel_pad = StagedOptions(own_pad_landings="never")
+    assert own_pads([trial], StagedOptions()) and not own_pads([trial], heel_pad)
+    assert not own_pads([replace(trial, initial={**initial, "first_contact": "heel"})], StagedOptions())
+    with pytest.raises(InputError, match="fit.own_pad_landings"):
+        own_pads([trial], StagedOptions(own_pad_landings="sometimes"))
+    objective = Objective(grf_windows=((0.0, 0.1, 1.0),))
+    results = {}
+    for name, own in (("own", True), ("tied", False)):
+        free = [p for p in coupling_parameters(start, [trial], StagedOptions(), own_pads=own)[0]
+                if p.stage == "heel_pad"]
+        assert len(free) == (4 if own else 2)
+        results[name] = fit(start, free=free, trials=[trial], objective=objective, max_evaluations=60)
+    own = results["own"]
+    sd = bootstrap(own, replicates=200)["sd_natural"]
+    for address in ("metatarsal_heads.normal.a", "metatarsal_heads.normal.c"):
+        z = (math.log(own.values[address]) - math.log(parameter_value(truth, address))) / sd[address]
+        assert abs(z) <= 2.0, (address, own.values[address], z)
+    # the residuals are error / (1 % of the peak) / sqrt(n): their norm times the unit is the RMS error [N]
+    rms_n = {name: float(np.linalg.norm(r.residuals["ff"]["grf"])) * 0.01 * trial.peak_grf_n
+             for name, r in results.items()}
+    assert rms_n["own"] < 1.5 * NOISE_N
+    assert rms_n["tied"] > 3.0 * rms_n["own"], rms_n
 
 
 def test_a_landing_reads_its_trajectories_and_refuses_a_ragged_one(seed):

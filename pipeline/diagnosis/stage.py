@@ -39,8 +39,8 @@ from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import LOG, Objective, time_shift_parameters
-from pipeline.fit.staged import (StagedOptions, coupling_parameters, heel_first, shift_only, torque_parameters,
-                                 track_fields)
+from pipeline.fit.staged import (StagedOptions, coupling_parameters, heel_first, own_pads, shift_only,
+                                 torque_parameters, track_fields)
 from pipeline.fit.uncertainty import bootstrap
 
 # Refits: the three best-scoring extensions (docs/diagnosis.md: on the calibration suite the true
@@ -106,7 +106,7 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
         raise InputError(None, "fit_trials", f"one of the landing trials ({', '.join(t.name for t in trials)})",
                          list(fit_trials))
     torque_free, torque_priors = torque_parameters(apriori, options)
-    coupling_free, coupling_priors = coupling_parameters(apriori, [], options)
+    coupling_free, coupling_priors = coupling_parameters(apriori, [], options, own_pads=own_pads(chosen, options))
     free, priors = torque_free + coupling_free, torque_priors + coupling_priors
     has_angles = all(t.angles_deg for t in chosen)
     for trial in trials:

@@ -42,6 +42,17 @@ coupling starting values and the heel-pad values of the subject model.
    and no later coupling stage can undo that. The joint step lets the GRF
    arbitrate, and its Jacobian covers every fitted parameter, so the
    uncertainty shows the compensations Pain & Challis (2004) warn of.
+6. The forefoot's pad (our addition): the seed's landings are heel-first and
+   its model gives the forefoot the heel pad's law and constants, so stage 2
+   fits one a and one c for both pads. A landing that is not heel-first
+   loads the metatarsal pad first and hardest, and that contact stands for
+   more than a fat pad (the foot is one rigid body: the arch and the toe
+   joints give with it). There (``own_pad_landings`` "forefoot"; "always" or
+   "never" to choose) each pad's a and c are fitted on their own, each
+   within ``pad_bound_factor`` of its own start. On the embedded drop-jump
+   subject this lowered the held-out trial's RMS error over 0-100 ms from
+   8.2 to 7.0 % of the peak, the metatarsal pad's a ending at the lower
+   bound of its range (docs/fit.md).
 """
 from __future__ import annotations
 
@@ -78,6 +89,7 @@ class StagedOptions:
     joint_refinement: bool = True
     angle_track_tolerance_deg: float = settings.FIT_ANGLE_TRACK_TOLERANCE_DEG
     angle_track_landings: str = settings.FIT_ANGLE_TRACK_LANDINGS     # forefoot, always or never
+    own_pad_landings: str = settings.FIT_OWN_PAD_LANDINGS             # forefoot, always or never
 
 
 TRACK_LANDINGS = ("forefoot", "always", "never")
@@ -88,14 +100,18 @@ def heel_first(trial) -> bool:
     return "heel" in ([first] if isinstance(first, str) else list(first or []))
 
 
+def _applies(choice: str, trials, *, key: str) -> bool:
+    """Whether an option of the forefoot/always/never kind (``key`` its config name) applies to
+    fitting ``trials``: forefoot when any of them is not heel-first."""
+    if choice not in TRACK_LANDINGS:
+        raise InputError(None, f"fit.{key}", f"one of {', '.join(TRACK_LANDINGS)}", choice)
+    return choice == "always" or (choice == "forefoot" and not all(heel_first(t) for t in trials))
+
+
 def track_fields(trials, options: StagedOptions, *, end_s: float) -> dict:
     """The Objective's angle-trajectory fields for fitting ``trials``: on when every trial has a
     measured trajectory and the option asks for it (module docstring, item 4), else off ({})."""
-    if options.angle_track_landings not in TRACK_LANDINGS:
-        raise InputError(None, "fit.angle_track_landings", f"one of {', '.join(TRACK_LANDINGS)}",
-                         options.angle_track_landings)
-    wanted = (options.angle_track_landings == "always"
-              or (options.angle_track_landings == "forefoot" and not all(heel_first(t) for t in trials)))
+    wanted = _applies(options.angle_track_landings, trials, key="angle_track_landings")
     if not wanted or not all(t.angle_track_deg for t in trials):
         return {}
     return {"angle_track_tolerance_deg": options.angle_track_tolerance_deg, "angle_track_end_s": float(end_s)}
@@ -148,7 +164,15 @@ def torque_parameters(params, options: StagedOptions):
     return free, priors
 
 
-def coupling_parameters(params, trials, options: StagedOptions):
+def own_pads(trials, options: StagedOptions) -> bool:
+    """Whether fitting ``trials`` gives each pad its own a and c (module docstring, item 6)."""
+    return _applies(options.own_pad_landings, trials, key="own_pad_landings")
+
+
+def coupling_parameters(params, trials, options: StagedOptions, *, own_pads: bool = False):
+    """Stage 2's free parameters and priors (module docstring): the couplings, the pads (one a and c
+    for all, the first contact component's, or each pad's own when ``own_pads``) and the time shifts
+    of ``trials``."""
     free, priors = [], []
     for c in params.components:
         if c.type_name == "soft_tissue_coupling":
@@ -161,8 +185,8 @@ def coupling_parameters(params, trials, options: StagedOptions):
                     free.append(parameter)
                     priors.append(Prior(address, start, options.coupling_prior_sd_ln))
     contacts = [c for c in params.components if c.type_name == "contact"]
-    if contacts:
-        first, others = contacts[0], contacts[1:]
+    groups = [[c] for c in contacts] if own_pads else [contacts] if contacts else []
+    for first, *others in groups:
         for key in ("a", "c"):
             address = f"{first.label}.normal.{key}"
             start = float(parameter_value(params, address))
@@ -203,7 +227,8 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
                             "torque generators kept at their starting values")
     # bounds and priors from the starting (a-priori) values, the same in every stage and round
     torque_free, torque_priors = torque_parameters(params, options)
-    coupling_free, coupling_priors = coupling_parameters(params, [], options)    # the shift: below
+    coupling_free, coupling_priors = coupling_parameters(params, [], options,    # the shift: below
+                                                         own_pads=own_pads([fit_trial], options))
     track = track_fields([fit_trial], options, end_s=max(end for _, end, _ in options.grf_windows))
     if not track and not fit_trial.angle_track_deg and track_fields(
             [replace(fit_trial, angle_track_deg={"any": ()})], options, end_s=0.0):
