@@ -183,3 +183,19 @@ def test_a_landing_takes_the_thresholds_calibrated_on_its_own_nulls(tmp_path):
     path.write_text(yaml.safe_dump({**document, "landings": {"forefoot": {"reduction_threshold": 0.5}}}))
     with pytest.raises(InputError, match=r"landings\.forefoot\.structure_threshold_percent: expected a number"):
         thresholds(path)
+
+
+def test_a_forefoot_landing_refits_each_pad_on_its_own():
+    """The diagnosis rebuilds the fit's free parameters: on a landing that is not heel-first the
+    metatarsal pad's a and c are its own (docs/fit.md, item 8), on a heel-first one they follow the
+    heel pad's."""
+    def pads(landing):
+        case = build_case({"name": "T6", "seed": 16, "nuisance": False, "noise_n": 2.0, "landing": landing}, trials=2)
+        context = stage.prepare(case.model, case.model, case.trials, fit_trials=[case.trials[0].name],
+                                quiet_n=case.flight_noise_n, max_evaluations=2)
+        return {p.address: p.tied for p in context.free if p.stage == "heel_pad"}
+
+    assert pads("heel") == {"heel.normal.a": ("metatarsal_heads.normal.a",),
+                            "heel.normal.c": ("metatarsal_heads.normal.c",)}
+    assert pads("forefoot") == {"heel.normal.a": (), "heel.normal.c": (),
+                                "metatarsal_heads.normal.a": (), "metatarsal_heads.normal.c": ()}
