@@ -186,16 +186,19 @@ def test_a_landing_takes_the_thresholds_calibrated_on_its_own_nulls(tmp_path):
 
 
 def test_a_forefoot_landing_refits_each_pad_on_its_own():
-    """The diagnosis rebuilds the fit's free parameters: on a landing that is not heel-first the
-    metatarsal pad's a and c are its own (docs/fit.md, item 8), on a heel-first one they follow the
-    heel pad's."""
-    def pads(landing):
+    """The diagnosis rebuilds the fit's free parameters: with fit.own_pad_landings forefoot, on a
+    landing that is not heel-first the metatarsal pad's a and c are its own (docs/fit.md, item 8);
+    on a heel-first one, and by default on any, they follow the heel pad's."""
+    from pipeline.fit.staged import StagedOptions
+
+    def pads(landing, options):
         case = build_case({"name": "T6", "seed": 16, "nuisance": False, "noise_n": 2.0, "landing": landing}, trials=2)
         context = stage.prepare(case.model, case.model, case.trials, fit_trials=[case.trials[0].name],
-                                quiet_n=case.flight_noise_n, max_evaluations=2)
+                                quiet_n=case.flight_noise_n, max_evaluations=2, options=options)
         return {p.address: p.tied for p in context.free if p.stage == "heel_pad"}
 
-    assert pads("heel") == {"heel.normal.a": ("metatarsal_heads.normal.a",),
-                            "heel.normal.c": ("metatarsal_heads.normal.c",)}
-    assert pads("forefoot") == {"heel.normal.a": (), "heel.normal.c": (),
-                                "metatarsal_heads.normal.a": (), "metatarsal_heads.normal.c": ()}
+    tied = {"heel.normal.a": ("metatarsal_heads.normal.a",), "heel.normal.c": ("metatarsal_heads.normal.c",)}
+    own = StagedOptions(own_pad_landings="forefoot")
+    assert pads("heel", own) == tied and pads("forefoot", StagedOptions()) == tied
+    assert pads("forefoot", own) == {"heel.normal.a": (), "heel.normal.c": (),
+                                     "metatarsal_heads.normal.a": (), "metatarsal_heads.normal.c": ()}

@@ -343,7 +343,7 @@ def test_a_forefoot_landing_fits_its_rotation_onto_the_heel(seed):
 
 def test_a_forefoot_landing_fits_each_pad_on_its_own(seed):
     """Round trip: a forefoot-first landing on a metatarsal pad half as stiff (a) and 0.7 as damped
-    (c) as the heel's. Fitted with a pad each (the default for landings that are not heel-first),
+    (c) as the heel's. Fitted with a pad each (fit.own_pad_landings forefoot),
     both metatarsal constants come back within two bootstrap standard deviations and the GRF within
     its noise; tied to the heel's, the best single pair leaves a misfit several times larger. The
     couplings and torques are held at the truth: this tests the pads' parameters, not the staging."""
@@ -352,9 +352,11 @@ def test_a_forefoot_landing_fits_each_pad_on_its_own(seed):
                                    "metatarsal_heads.normal.c": 0.7 * 2.0e5})
     _, trial = _track_trial(truth, initial)
     start = updated(truth, values={"metatarsal_heads.normal.a": 9.23e9, "metatarsal_heads.normal.c": 2.0e5})
-    heel_pad = StagedOptions(own_pad_landings="never")
-    assert own_pads([trial], StagedOptions()) and not own_pads([trial], heel_pad)
-    assert not own_pads([replace(trial, initial={**initial, "first_contact": "heel"})], StagedOptions())
+    forefoot = StagedOptions(own_pad_landings="forefoot")
+    assert own_pads([trial], forefoot) and not own_pads([trial], StagedOptions())     # the default: never
+    assert not own_pads([replace(trial, initial={**initial, "first_contact": "heel"})], forefoot)
+    assert own_pads([replace(trial, initial={**initial, "first_contact": "heel"})],
+                    StagedOptions(own_pad_landings="always"))
     with pytest.raises(InputError, match="fit.own_pad_landings"):
         own_pads([trial], StagedOptions(own_pad_landings="sometimes"))
     objective = Objective(grf_windows=((0.0, 0.1, 1.0),))

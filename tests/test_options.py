@@ -82,7 +82,7 @@ CHANGED = {
 # a third value for every fit.* option, as config/config.yaml would set it for the whole run
 CONFIG_FIT = {"fit_trial": {"S02": "drop02"}, "grf_windows": [[0.0, 0.03, 4.0], [0.03, 0.12, 1.0]],
               "grf_unit_fraction": 0.015, "angle_tolerance_deg": 2.0, "angle_track_landings": "never",
-              "angle_track_tolerance_deg": 2.5, "own_pad_landings": "never", "torque_bound_factor": 40.0,
+              "angle_track_tolerance_deg": 2.5, "own_pad_landings": "forefoot", "torque_bound_factor": 40.0,
               "coupling_bound_factor": 12.0, "pad_bound_factor": 8.0, "max_rounds": 4, "max_evaluations": 25,
               "bootstrap_replicates": 300, "random_seed": 11, "morris_trajectories": 6}
 

@@ -42,17 +42,17 @@ coupling starting values and the heel-pad values of the subject model.
    and no later coupling stage can undo that. The joint step lets the GRF
    arbitrate, and its Jacobian covers every fitted parameter, so the
    uncertainty shows the compensations Pain & Challis (2004) warn of.
-6. The forefoot's pad (our addition): the seed's landings are heel-first and
-   its model gives the forefoot the heel pad's law and constants, so stage 2
-   fits one a and one c for both pads. A landing that is not heel-first
-   loads the metatarsal pad first and hardest, and that contact stands for
-   more than a fat pad (the foot is one rigid body: the arch and the toe
-   joints give with it). There (``own_pad_landings`` "forefoot"; "always" or
-   "never" to choose) each pad's a and c are fitted on their own, each
-   within ``pad_bound_factor`` of its own start. On the embedded drop-jump
-   subject this lowered the held-out trial's RMS error over 0-100 ms from
-   8.2 to 7.0 % of the peak, the metatarsal pad's a ending at the lower
-   bound of its range (docs/fit.md).
+6. The forefoot's pad (our addition, off by default): the seed's landings
+   are heel-first and its model gives the forefoot the heel pad's law and
+   constants, so stage 2 fits one a and one c for both pads. A landing
+   that is not heel-first loads the metatarsal pad first and hardest, and
+   that contact stands for more than a fat pad (the foot is one rigid body:
+   the arch and the toe joints give with it). ``own_pad_landings``
+   "forefoot" (or "always") fits each pad's a and c on their own, each
+   within ``pad_bound_factor`` of its own start. It stays "never" by
+   default: measured on forefoot-first nulls it raised the diagnosis's
+   false positives, and on the embedded drop-jump subject the metatarsal
+   constant ran to its bound (docs/fit.md, item 8).
 """
 from __future__ import annotations
 
