@@ -70,6 +70,8 @@ def test_diagnose_command_writes_every_job_record_without_wall_times(diagnosed):
     assert diagnosis["finding"].startswith(f"On {diagnosis['mismatch']['trial']}, the fitted landing, ")
     assert diagnosis["mismatch"]["trial"] in diagnosis["details"]["fit_trials"]
     assert diagnosis["details"]["noise"]["plate_noise_n"] == pytest.approx(2.0, rel=0.2)
+    # the default options, those the thresholds were calibrated with: nothing said of them
+    assert diagnosis["details"]["options_changed"] == [] and "calibrated with" not in diagnosis["finding"]
     for k in (1, 2, 3):
         assert (tmp_path / "diagnosis" / f"refit_{k}.json").exists()
     assert (tmp_path / "diagnosis" / "before_after.png").stat().st_size > 10_000
@@ -117,3 +119,22 @@ def test_diagnose_command_names_the_concealed_extension(diagnosed):
     assert stiffness["value"] == pytest.approx(values["stiffness_n_per_m2"]) and stiffness["unit"] == "N/m^2"
     assert 0 < stiffness["low"] < stiffness["value"] < stiffness["high"] and stiffness["refitted"]
     assert found["onset_fraction"]["unit"] == "1"
+
+
+def test_options_other_than_the_calibrated_defaults_are_named():
+    """A run whose fit or span options are not the defaults the thresholds were calibrated with is
+    told so, by config key; the defaults themselves (the windows as the command's flat list) are not."""
+    from pipeline import settings
+    from pipeline.adapters.diagnosis import changed_options
+    from pipeline.adapters.fit import STAGED_OPTION_NAMES
+    from pipeline.diagnosis.finding import options_sentence
+
+    defaults = {name: settings.default("fit", name) for name in STAGED_OPTION_NAMES}
+    defaults["grf_windows"] = [v for window in defaults["grf_windows"] for v in window]
+    span = settings.default("diagnosis", "span_s")
+    assert changed_options(span_s=span, **defaults) == []
+    changed = changed_options(span_s=0.18, **{**defaults, "own_pad_landings": "forefoot", "pad_bound_factor": 10.0})
+    assert changed == ["diagnosis.span_s", "fit.own_pad_landings", "fit.pad_bound_factor"]
+    sentence = options_sentence(changed)
+    assert all(key in sentence for key in changed) and "false-positive rate may not hold" in sentence
+    assert options_sentence([]) == ""

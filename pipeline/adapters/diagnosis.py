@@ -13,9 +13,9 @@ from pathlib import Path
 
 
 from model.files import read_parameter_file
-from pipeline import bodymass
+from pipeline import bodymass, settings
 from pipeline.adapters import files
-from pipeline.adapters.fit import staged_options
+from pipeline.adapters.fit import STAGED_OPTION_NAMES, staged_options
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
 from pipeline.errors import InputError, warn
@@ -137,13 +137,29 @@ def _caution(fit_json):
     return next((w for w in warnings if w.startswith(bodymass.CALIBRATION_SUSPECTED)), None)
 
 
+def changed_options(*, span_s, **fit_options) -> list:
+    """The config keys among the fit's and the diagnosis span whose values are not the defaults the
+    thresholds were calibrated with (the benchmark runs the defaults: staged_options_from_config)."""
+    given = {f"fit.{name}": fit_options[name] for name in STAGED_OPTION_NAMES}
+    defaults = {f"fit.{name}": settings.default("fit", name) for name in STAGED_OPTION_NAMES}
+    defaults["fit.grf_windows"] = [float(v) for window in defaults["fit.grf_windows"] for v in window]
+    given["fit.grf_windows"] = [float(v) for v in given["fit.grf_windows"]]
+    given["diagnosis.span_s"], defaults["diagnosis.span_s"] = span_s, settings.default("diagnosis", "span_s")
+    return sorted(key for key in given if given[key] != defaults[key])
+
+
 def diagnose_rank(*, out, base, **inputs):
     context = _context(**inputs)
     _rate_warning(context, source=inputs["grf"])
+    changed = changed_options(span_s=inputs["span_s"], **{n: inputs[n] for n in STAGED_OPTION_NAMES})
+    if changed:
+        warn("config", ", ".join(changed), "not the default the diagnosis thresholds were calibrated with: "
+             "the calibrated false-positive rate may not hold")
     files.write_yaml(base, context.base.to_mapping(), header=HEADER)
     # the bounds the diagnosis refits within: the fit stage's (fit.json objective.bounds), same options
     ranking = {**stage.rank(context), "bounds": {p.address: [p.lower, p.upper] for p in context.free}}
     caution = _caution(inputs["fit_json"])
+    ranking = {**ranking, "options_changed": changed} if changed else ranking
     files.write_json(out, {**ranking, "caution": caution} if caution else ranking)
 
 

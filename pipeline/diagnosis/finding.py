@@ -142,6 +142,16 @@ def bounds_sentence(at_bounds: list) -> str:
             "does not fit this subject rather than missing physics.")
 
 
+def options_sentence(changed: list) -> str:
+    """' The fit options differ from ...': said last when the run's fit options (config keys) are not
+    the ones the thresholds were calibrated with (empty when they are)."""
+    if not changed:
+        return ""
+    return (f" This run's {', '.join(changed)} differ{'s' if len(changed) == 1 else ''} from the defaults the "
+            "thresholds were calibrated with (benchmarks/diagnosis): the base and every refit search another "
+            "space, so the calibrated false-positive rate may not hold.")
+
+
 def widened_sentence(widened_base: dict | None, base: dict, /, *, structure_threshold: float) -> str:
     """' Refitted with those ranges widened (...), the held-out error goes from A to B %...': said after
     bounds_sentence (empty when no parameter was at a bound)."""

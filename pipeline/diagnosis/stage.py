@@ -30,8 +30,8 @@ from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.candidates import parameter_intervals
 from pipeline.diagnosis.features import state_features
 from pipeline.diagnosis.generic import generic_gain
-from pipeline.diagnosis.finding import (bounds_sentence, finding, insufficient_finding, widened_sentence,
-                                        with_caution)
+from pipeline.diagnosis.finding import (bounds_sentence, finding, insufficient_finding, options_sentence,
+                                        widened_sentence, with_caution)
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
@@ -395,7 +395,8 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
         "finding": with_caution(finding(verdict, mismatch, base, thresholds=thresholds)
                                 + bounds_sentence(ranking.get("base_at_bounds") or [])
                                 + widened_sentence(ranking.get("widened_base"), base,
-                                                   structure_threshold=thresholds["structure_threshold_percent"]),
+                                                   structure_threshold=thresholds["structure_threshold_percent"])
+                                + options_sentence(ranking.get("options_changed") or []),
                                 ranking.get("caution")),
         "details": {
             "reason": verdict["reason"], "thresholds": thresholds,
@@ -405,6 +406,7 @@ def conclude(ranking: dict, singles: list, pair: dict | None, /, *, thresholds: 
             "extension_values": chosen["values"] if chosen else None,
             "remaining_structure": verdict["remaining_structure"],
             "base_at_bounds": ranking.get("base_at_bounds") or [], "channels": ranking.get("channels"),
+            "options_changed": ranking.get("options_changed") or [],
             "generic": ranking.get("generic"),
             "effective_samples": decision.effective_samples(base),
             "noise": ranking["noise"], "whiteness_p": base["whiteness_p"],
@@ -447,7 +449,8 @@ def _insufficient(ranking: dict, singles: list, pair: dict | None, /, *, thresho
             "in_sample": {**_metrics(in_sample), "trials": in_sample["trials"],
                           "note": "the fitted landing's own residual: not a test of the model"},
             "extension_values": None, "remaining_structure": None,
-            "base_at_bounds": ranking.get("base_at_bounds") or [], "noise": ranking["noise"], "whiteness_p": None,
+            "base_at_bounds": ranking.get("base_at_bounds") or [],
+            "options_changed": ranking.get("options_changed") or [], "noise": ranking["noise"], "whiteness_p": None,
             "bic_base": in_sample["bic"], "fit_trials": ranking["fit_trials"], "held_out_trials": ranking["held_out"],
             "ranked": [{k: v for k, v in r.items() if k != "round_off"} for r in ranking["ranked"]],
             "candidates": [_public(s) for s in singles] + ([_public(pair)] if pair is not None else []),
