@@ -8,7 +8,6 @@ from fractions import Fraction
 
 import numpy as np
 from scipy.interpolate import CubicSpline
-from scipy.signal import butter, filtfilt, resample_poly
 
 from pipeline.errors import InputError
 
@@ -76,6 +75,9 @@ def lowpass_zero_lag(values, /, *, rate_hz: float, cutoff_hz: float) -> np.ndarr
     if not np.all(np.isfinite(values)):
         raise InputError(None, "signal", "finite samples (filter gaps separately)")
     wn = design_cutoff_hz(cutoff_hz, rate_hz=rate_hz) / (rate_hz / 2.0)
+    # imported here: scipy.signal takes about 1 s to import (scipy.stats with it), and most commands
+    # reach this module without filtering anything (the fit, the diagnosis, the OpenSim export)
+    from scipy.signal import butter, filtfilt
     b, a = butter(2, wn, btype="low")
     return filtfilt(b, a, values, axis=0)
 
@@ -117,6 +119,7 @@ def resample(time_s, values, /, *, rate_hz: float) -> tuple[np.ndarray, np.ndarr
     uniform = np.allclose(np.diff(time_s), 1.0 / old_rate_hz, rtol=1e-3)
     exact = abs(float(ratio) - rate_hz / old_rate_hz) < 1e-9 * rate_hz / old_rate_hz
     if uniform and exact and np.all(np.isfinite(flat)):
+        from scipy.signal import resample_poly       # here, not at the top: lowpass_zero_lag says why
         out = resample_poly(flat, ratio.numerator, ratio.denominator, axis=0,
                             padtype="line")
         out = out[:n_new] if len(out) >= n_new else np.vstack(

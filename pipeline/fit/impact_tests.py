@@ -18,7 +18,6 @@ import pandas as pd
 from scipy.optimize import brentq
 
 from pipeline import settings
-from pipeline import softtissue as st
 
 SPEED_RANGE_M_PER_S = (0.3, 8.0)
 SEGMENTS = ("shank", "thigh")
@@ -67,6 +66,10 @@ def measured_row(segment, summary) -> dict:
 
 def model_row(params, segment, summary, *, peak_force_n):
     """The model's Table-4 row and its spectrum (DataFrame frequency_hz, amplitude_m), or (None, None, why)."""
+    # the soft-tissue stage (and scipy.signal, about 1 s to import) only where a subject has impact
+    # tests: the diagnosis reaches this module through the fit's options and never needs it
+    from pipeline import softtissue as st
+
     rider = _rider_of(params, segment)
     if rider is None:
         return None, None, f"{segment}: no wobbling mass on the {segment} in the fitted model"
