@@ -13,6 +13,7 @@ import difflib
 import re
 from collections.abc import Mapping
 from dataclasses import replace
+from functools import lru_cache
 
 from model.errors import ParameterError
 from model.parameters import ModelParameters, parse_parameters
@@ -25,6 +26,13 @@ _MISSING = object()
 
 def _keys(address: str) -> list:
     return [int(index) if index else name for index, name in _TOKEN.findall(address)]
+
+
+@lru_cache(maxsize=4096)
+def _address_keys(address) -> tuple | None:
+    """The keys of a well-formed address, else None (cached: a fit sets the same few addresses
+    thousands of times)."""
+    return tuple(_keys(address)) if isinstance(address, str) and _ADDRESS.match(address) else None
 
 
 def _leaves(node, prefix: str):
@@ -62,7 +70,7 @@ def _child(node, key):
 
 def _locate(mapping: dict, address: str):
     """(container, key) of ``address`` in a to_mapping() tree; ParameterError if there is none."""
-    keys = _keys(address) if isinstance(address, str) and _ADDRESS.match(address) else [_MISSING]
+    keys = list(_address_keys(address) or [_MISSING]) if isinstance(address, str) else [_MISSING]
     if keys[0] not in mapping:
         keys = [next((c for c in _LABELLED if keys[0] in mapping[c]), _MISSING)] + keys
     parent, node = None, mapping
@@ -89,7 +97,7 @@ def updated(params: ModelParameters, /, *, values: Mapping[str, float]) -> Model
     error names the file path, e.g. ``components.heel.normal.a``); an unknown
     address raises ParameterError naming it."""
     labels = {c.label: c for c in params.components}
-    firsts = {_keys(a)[0] if isinstance(a, str) and _ADDRESS.match(a) else None for a in values}
+    firsts = {(_address_keys(a) or (None,))[0] if isinstance(a, str) else None for a in values}
     if values and firsts <= labels.keys():
         return _updated_components(params, values, {label: labels[label] for label in firsts})
     mapping = params.to_mapping()          # a fresh tree each call: safe to edit in place

@@ -110,6 +110,13 @@ class SimulationResult:
         carrier = self._observed[0][:, index, :]
         return np.column_stack([frame_point(carrier[:, :2], carrier[:, 2], along, transverse), carrier[:, 2]])
 
+    def angle(self, body: str) -> np.ndarray:
+        """The angle [rad] of a body at every output sample (n,): ``pose(body)[:, 2]`` without the
+        COM, which a fit's residuals never read (a welded body's is its carrier's)."""
+        if body not in self.params.bodies:
+            raise ParameterError("body", f"a body, one of {list(self.params.bodies)}", repr(body))
+        return self._observed[0][:, self.packed.assembly.placement[body][0], 2]
+
     def point_trajectory(self, body: str, along_m: float, transverse_m: float) -> np.ndarray:
         """Lab x, y [m] of a point given in a body's frame, at every output sample (n, 2)."""
         pose = self.pose(body)

@@ -295,7 +295,7 @@ def test_an_initial_state_given_to_simulate_replaces_the_files():
 
 @pytest.mark.parametrize("variant", ("wobbling", "rigid"))
 def test_pose_and_point_trajectory_of_any_body(variant):
-    """pose() is the table's COM and angle; point_trajectory() of the heel is the
+    """pose() is the table's COM and angle, angle() its angle; point_trajectory() of the heel is the
     heel column; a welded rider sits at its rest offset on its bone throughout."""
     mapping = seed_mapping()
     mapping["bodies"]["trunk_soft"]["rest_in_bone_m"] = [0.10, 0.05]
@@ -305,6 +305,8 @@ def test_pose_and_point_trajectory_of_any_body(variant):
     pose = result.pose("trunk_soft")
     np.testing.assert_array_equal(pose[:, 0], table.com_trunk_soft_x_m)
     np.testing.assert_array_equal(pose[:, 2], table.angle_trunk_soft_rad)
+    for body in mapping["bodies"]:              # angle(): the pose's angle alone, welded riders too
+        np.testing.assert_array_equal(result.angle(body), result.pose(body)[:, 2])
     heel = result.point_trajectory("foot", *mapping["bodies"]["foot"]["points"]["heel"])
     np.testing.assert_allclose(heel, table[["heel_x_m", "heel_y_m"]], atol=1e-15)
     bone = result.pose("trunk")

@@ -108,6 +108,7 @@ class _Problem:
                 raise InputError(None, f"prior {prior.address}", "the address of a free parameter",
                                  "not fitted")
         self.priors = [(by_address[prior.address], prior) for prior in objective.priors]
+        self.prior_index = [self.free.index(p) for p, _ in self.priors]
         rate = max(1.0 / t.sample_interval_s for t in self.trials)
         self.output_rate_hz = OUTPUT_OVERSAMPLING * rate
         longest = max([objective.end_s] + [t.angle_time_s for t in self.trials if objective.angle_tolerance_deg])
@@ -169,7 +170,9 @@ class _Problem:
         index = self.shift_of.get(trial.name)
         return 0.0 if index is None else self.free[index].from_unit(u[index])
 
-    def residual_parts(self, u, tables) -> tuple[dict, list]:
+    def residual_parts(self, u, tables, *, labelled: bool = True) -> tuple[dict, list]:
+        """The residuals of each trial's channels and the priors; with ``labelled``, a (trial,
+        channel, index) label for each residual (a Jacobian's columns need none)."""
         parts, labels = {}, []
         for trial, cell in zip(self.trials, tables):
             if cell is None:
@@ -183,11 +186,13 @@ class _Problem:
                 channels = trial_residuals(table, candidate_set, trial, shift_s=self.shift(u, trial),
                                            objective=self.objective)
             parts[trial.name] = channels
-            labels += [(trial.name, name, k) for name, values in channels.items() for k in range(len(values))]
-        priors = np.array([(p.natural(p.from_unit(u[self.free.index(p)])) - p.natural(prior.centre)) / prior.sd
-                           for p, prior in self.priors])
+            if labelled:
+                labels += [(trial.name, name, k) for name, values in channels.items() for k in range(len(values))]
+        priors = np.array([(p.natural(p.from_unit(u[index])) - p.natural(prior.centre)) / prior.sd
+                           for (p, prior), index in zip(self.priors, self.prior_index)])
         parts["_priors"] = priors
-        labels += [("priors", prior.address, 0) for _, prior in self.priors]
+        if labelled:
+            labels += [("priors", prior.address, 0) for _, prior in self.priors]
         return parts, labels
 
     @staticmethod
@@ -228,7 +233,7 @@ class _Problem:
         tables = {j: simulated[k] for k, j in enumerate(model_columns)}
         jacobian = np.zeros((len(base), len(u)))
         for j in range(len(u)):
-            parts, _ = self.residual_parts(perturbed[j], tables.get(j, base_tables))
+            parts, _ = self.residual_parts(perturbed[j], tables.get(j, base_tables), labelled=False)
             jacobian[:, j] = (self.flatten(parts) - base) / steps[j]
         self.n_jacobians += 1
         if self.progress is not None:

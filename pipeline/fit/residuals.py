@@ -33,7 +33,7 @@ def fit_columns(result) -> dict:
     cheaper: benchmarks/fit_speed.py --profile); rows after a failure are NaN."""
     columns = {"time_from_touchdown_s": result.time_from_touchdown_s, "grf_y_n": ground_force_sums(result)[1]}
     for body in result.params.bodies:
-        columns[f"angle_{body}_rad"] = result.pose(body)[:, 2]
+        columns[f"angle_{body}_rad"] = result.angle(body)
     invalid = ~np.all(np.isfinite(result.states), axis=1)
     if invalid.any():
         columns = {k: (v if k == "time_from_touchdown_s" else np.where(invalid, np.nan, v)) for k, v in columns.items()}
