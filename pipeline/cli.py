@@ -233,6 +233,16 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--slot", type=int, required=True, help="0-based rank of the extension to refit")
     p.add_argument("--out", required=True)
     p.add_argument("--params-out", required=True, help="the refitted parameter set (empty when skipped)")
+    p = commands.add_parser("diagnose-entry", help="refit one library entry of your choice as a candidate (after "
+                            "diagnose-rank; no calibrated threshold is applied)")
+    diagnosis_inputs(p)
+    p.add_argument("--base", required=True)
+    p.add_argument("--ranking", required=True)
+    p.add_argument("--entry", required=True, help="a library entry (docs/physics-library.md), e.g. two_feet")
+    p.add_argument("--values", nargs="*", default=[], metavar="NAME=NUMBER",
+                   help="its starting values (default: the score test's, else the entry's defaults)")
+    p.add_argument("--out", required=True)
+    p.add_argument("--params-out", required=True, help="the refitted parameter set")
     p = commands.add_parser("diagnose-pair", help="diagnosis job 3: refit the best two together when needed")
     diagnosis_inputs(p)
     p.add_argument("--base", required=True)
@@ -326,6 +336,7 @@ ADAPTERS = {
     "diagnose": "pipeline.adapters.diagnosis:diagnose",
     "diagnose-rank": "pipeline.adapters.diagnosis:diagnose_rank",
     "diagnose-refit": "pipeline.adapters.diagnosis:diagnose_refit",
+    "diagnose-entry": "pipeline.adapters.diagnosis:diagnose_entry",
     "diagnose-pair": "pipeline.adapters.diagnosis:diagnose_pair",
     "diagnose-conclude": "pipeline.adapters.diagnosis:diagnose_conclude",
     "fit": "pipeline.adapters.fit:fit_command",

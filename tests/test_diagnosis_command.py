@@ -138,3 +138,48 @@ def test_options_other_than_the_calibrated_defaults_are_named():
     sentence = options_sentence(changed)
     assert all(key in sentence for key in changed) and "false-positive rate may not hold" in sentence
     assert options_sentence([]) == ""
+
+
+def _entry_command(folder: Path, *extra):
+    names = sorted(path.stem for path in (folder / "model" / "touchdown").glob("*.yaml"))
+    return [sys.executable, "-m", "pipeline", "diagnose-entry", "--apriori", str(folder / "model/parameters.yaml"),
+            "--fitted", str(folder / "fit/parameters.yaml"), "--fit-json", str(folder / "fit/fit.json"),
+            "--trials", *names, "--touchdown", *[str(folder / f"model/touchdown/{n}.yaml") for n in names],
+            "--landing", *[str(folder / f"trials/{n}/landing_kinematics.json") for n in names],
+            "--grf", str(folder / "landing_grf.csv"), "--base", str(folder / "diagnosis/base.yaml"),
+            "--ranking", str(folder / "diagnosis/ranking.json"), *extra]
+
+
+def test_an_entry_refitted_by_hand_is_the_slot_refit_and_bad_values_are_one_line(diagnosed, tmp_path):
+    """diagnose-entry on a ranked entry repeats its slot's refit (same start, budget and numbers); an
+    entry that is no candidate is refitted from its defaults, with no verdict; a value outside the
+    entry's bounds or an unknown entry is one line naming the option."""
+    folder, diagnosis, _ = diagnosed
+    slot = next(c for c in diagnosis["details"]["candidates"] if c.get("names") == ["heel_pad_bottoming"])
+    out = tmp_path / "entry.json"
+    result = subprocess.run(_entry_command(folder, "--entry", "heel_pad_bottoming", "--out", str(out),
+                                           "--params-out", str(tmp_path / "entry.yaml")),
+                            capture_output=True, text=True, cwd=REPO)
+    assert result.returncode == 0, result.stderr[-2000:]
+    record = json.loads(out.read_text())
+    assert record["slot"] == "entry" and record["names"] == ["heel_pad_bottoming"]
+    assert record["reduction"] == pytest.approx(slot["reduction"], abs=1e-9)
+    assert "no calibrated threshold" in result.stdout
+    result = subprocess.run(_entry_command(folder, "--entry", "two_feet", "--out", str(out),
+                                           "--params-out", str(tmp_path / "entry.yaml")),
+                            capture_output=True, text=True, cwd=REPO)
+    assert result.returncode == 0, result.stderr[-2000:]
+    record = json.loads(out.read_text())
+    assert record["names"] == ["two_feet"] and set(record["extension_parameters"]["two_feet"]) == {
+        "heel_gap_m", "forefoot_gap_fraction", "first_foot_share"}
+    for extra, message in ((("--entry", "two_feet", "--values", "heel_gap_m=0.5"),
+                            r"^error: command line: --entry two_feet --values: two_feet\.heel_gap_m: expected a value "
+                            r"from 0 to 0\.03"),
+                           (("--entry", "two_feet", "--values", "heel_gap_m"),
+                            r"^error: command line: --values: expected name=number pairs"),
+                           (("--entry", "wings"), r"^error: command line: --entry: expected a library entry, one of \[")):
+        result = subprocess.run(_entry_command(folder, *extra, "--out", str(tmp_path / "bad.json"),
+                                               "--params-out", str(tmp_path / "bad.yaml")),
+                                capture_output=True, text=True, cwd=REPO)
+        assert result.returncode == 2 and re.match(message, result.stderr.strip().splitlines()[-1]), result.stderr
+        assert not (tmp_path / "bad.json").exists()

@@ -211,10 +211,11 @@ def _seed_parameters():
     return yaml.safe_load(SEED_FILE.read_text())
 
 
-def _library(name):
-    """The seed with a library extension at its defaults: the mapping the library itself hands out."""
-    from model.library import EXTENSIONS
-    return lambda seed: EXTENSIONS[name].apply(seed)
+def _library(name, **values):
+    """The seed with a library entry at its defaults (or ``values``): the mapping the library itself
+    hands out."""
+    from model.library import ENTRIES
+    return lambda seed: ENTRIES[name].apply(seed, **values)
 
 
 CASES = {"seed": lambda seed: seed, "perturbed": perturbed_parameters, "viscera": with_viscera, "arms": with_arms,
@@ -222,7 +223,10 @@ CASES = {"seed": lambda seed: seed, "perturbed": perturbed_parameters, "viscera"
          "library arm_mass": _library("arm_mass"),
          "library viscera + arm_mass": lambda seed: _library("arm_mass")(_library("viscera")(seed)),
          "library pad, torque, springs": lambda seed: _library("cubic_coupling")(_library("torque_onset")(
-             _library("heel_pad_hysteresis")(_library("heel_pad_bottoming")(seed))))}
+             _library("heel_pad_hysteresis")(_library("heel_pad_bottoming")(seed)))),
+         # two feet, the second 8 mm higher at the heel and 4 mm at the forefoot, carrying 40 %
+         "library two_feet": _library("two_feet", heel_gap_m=0.008, forefoot_gap_fraction=0.5,
+                                      first_foot_share=0.6)}
 
 
 @pytest.mark.parametrize("which, variant", [("seed", "wobbling"), ("seed", "rigid"), ("seed", "rigid_legs"),
@@ -234,7 +238,8 @@ CASES = {"seed": lambda seed: seed, "perturbed": perturbed_parameters, "viscera"
                                             ("library arm_mass", "wobbling"), ("library arm_mass", "rigid_legs"),
                                             ("library viscera + arm_mass", "wobbling"),
                                             ("library pad, torque, springs", "wobbling"),
-                                            ("library pad, torque, springs", "rigid")])
+                                            ("library pad, torque, springs", "rigid"),
+                                            ("library two_feet", "wobbling")])
 def test_production_model_matches_the_independent_formulation(which, variant):
     """The seed file (heel and toe contacts; the toe lands and its friction
     saturates); a perturbed copy (angles, drop height, joint laws with τ0 and
@@ -245,7 +250,8 @@ def test_production_model_matches_the_independent_formulation(which, variant):
     trunk's COM with their own couplings, the trunk soft tissue's rest point
     moved to keep the upper body's COM), alone and together; and the library's
     contact bottoming and hysteresis, torque activation ramp and cubic springs
-    together (the reference has them from the contract)."""
+    together (the reference has them from the contract); and two feet, the
+    second's contacts touching down at a gap and carrying their share."""
     from model.simulation import simulate     # a broken model package fails here, never skips
     params = CASES[which](_seed_parameters())
     table = simulate(copy.deepcopy(params), variant=variant, duration_s=0.1, output_rate_hz=2000.0).table

@@ -15,7 +15,8 @@ def one_body(x=0.0, y=0.0, angle=0.0, vx=0.0, vy=0.0, omega=0.0):
 
 def run_contact(y, vy, vx=0.0, anchor=0.0, a=1e9, b=2.5, c=1e5, d=1.0, mu=0.5, kt=1e5, ct=100.0):
     pos, vel = one_body(x=0.01, y=y, angle=-math.pi / 2, vx=vx, vy=vy)
-    p = np.array([0.0, 0.0, 0.0, a, b, c, d, mu, kt, ct, 0.02, 0.0, 2.0, 0.0, 0.0, 0.05])   # no bottoming, hysteresis
+    # no bottoming, no hysteresis, no gap, the whole law
+    p = np.array([0.0, 0.0, 0.0, a, b, c, d, mu, kt, ct, 0.02, 0.0, 2.0, 0.0, 0.0, 0.05, 0.0, 1.0])
     wrench, dxs, out = np.zeros((1, 3)), np.zeros(1), np.zeros(4)
     energy, power = contact.kernel(p, 0.0, pos, vel, np.array([anchor]), wrench, dxs, out)
     return wrench, dxs, out, energy, power
@@ -108,7 +109,7 @@ def test_coupling_force_in_the_bone_frame_and_zero_net_moment(rest):
 def settle_contact(start, end, h, anchor):
     """contact.settle for a body moving from ``start`` to ``end`` (each
     ((x, y, angle), (vx, vy, omega))) in a step of h [s]; the point is the COM."""
-    p = np.array([0.0, 0.0, 0.0, 1e9, 2.5, 1e5, 1.0, 0.5, 1e5, 100.0, 0.02, 0.0, 2.0, 0.0, 0.0, 0.05])
+    p = np.array([0.0, 0.0, 0.0, 1e9, 2.5, 1e5, 1.0, 0.5, 1e5, 100.0, 0.02, 0.0, 2.0, 0.0, 0.0, 0.05, 0.0, 1.0])
     xs = np.array([anchor])
     changed = contact.settle(p, *one_body(*start[0], *start[1]), *one_body(*end[0], *end[1]), h, xs)
     return xs[0], changed
@@ -137,7 +138,7 @@ def test_touch_point_stays_while_in_contact_even_when_sliding():
 
 
 def contact_row(bottoming=(0.0, 2.0, 0.0), hysteresis=(0.0, 0.05), a=1e9, b=2.5, c=1e5):
-    return np.array([0.0, 0.0, 0.0, a, b, c, 1.0, 0.5, 1e5, 100.0, 0.02, *bottoming, *hysteresis])
+    return np.array([0.0, 0.0, 0.0, a, b, c, 1.0, 0.5, 1e5, 100.0, 0.02, *bottoming, *hysteresis, 0.0, 1.0])
 
 
 def contact_at(p, y, vy):
@@ -226,3 +227,32 @@ def test_force_plate_step_response_is_the_second_order_closed_form():
     # zeta = 1/sqrt 2: overshoot exp(-pi); the 25 us samples see its peak to 1e-5
     assert amplified[:, 1].max() == pytest.approx(1000.0 * (1 + math.exp(-math.pi)), rel=2e-5)
     assert amplified[-1, 1] == pytest.approx(1000.0, rel=1e-3)
+
+
+def test_a_contacts_gap_delays_it_and_its_share_scales_every_force():
+    """gap g: the law sees the compression beyond g; share s: normal and friction force and the energy
+    stored are s times the whole law's (p[16], p[17])."""
+    pos, vel = one_body(x=0.01, y=-0.006, angle=-math.pi / 2, vx=0.3, vy=-1.5)
+    whole = np.array([0.0, 0.0, 0.0, 1e9, 2.5, 1e5, 1.0, 0.5, 1e5, 100.0, 0.02, 0.0, 2.0, 0.0, 0.0, 0.05, 0.0, 1.0])
+    gapped, shared = whole.copy(), whole.copy()
+    gapped[16], shared[17] = 0.002, 0.3
+    results = {}
+    for name, p in (("whole", whole), ("gapped", gapped), ("shared", shared)):
+        wrench, out = np.zeros((1, 3)), np.zeros(4)
+        energy, _ = contact.kernel(p, 0.0, pos, vel, np.array([0.0]), wrench, np.zeros(1), out)
+        results[name] = (out.copy(), energy)
+    (whole_out, whole_energy), (gap_out, gap_energy), (share_out, share_energy) = (
+        results["whole"], results["gapped"], results["shared"])
+    assert gap_out[3] == pytest.approx(0.004) and whole_out[3] == pytest.approx(0.006)
+    assert gap_out[1] == pytest.approx(1e9 * 0.004 ** 2.5 + 1e5 * 0.004 * 1.5)
+    assert gap_energy == pytest.approx(1e9 * 0.004 ** 3.5 / 3.5)
+    np.testing.assert_allclose(share_out[:2], 0.3 * whole_out[:2], rtol=1e-12)
+    assert share_energy == pytest.approx(0.3 * whole_energy, rel=1e-12) and share_out[3] == whole_out[3]
+    # settling: from 1 to 3 mm below the ground in a step, the gapped point touches down in it (at -2 mm)
+    xs = np.array([0.5])
+    changed = contact.settle(gapped, *one_body(0.10, -0.001, 0.0, 0.0, -1.0, 0.0),
+                             *one_body(0.10, -0.003, 0.0, 0.0, -1.0, 0.0), 0.002, xs)
+    assert changed and xs[0] == pytest.approx(0.10)
+    xs = np.array([0.5])                             # the whole law's point was in contact already: it stays
+    assert not contact.settle(whole, *one_body(0.10, -0.001, 0.0, 0.0, -1.0, 0.0),
+                              *one_body(0.10, -0.003, 0.0, 0.0, -1.0, 0.0), 0.002, xs) and xs[0] == 0.5

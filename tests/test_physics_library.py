@@ -273,7 +273,7 @@ def test_the_diagnosis_tries_on_each_landing_exactly_the_entries_calibrated_on_i
     assert CANDIDATES["heel"] == tuple(EXTENSIONS)
     assert set(CANDIDATES["heel"]) | set(NOT_YET_CANDIDATES) == set(ENTRIES)
     assert not set(CANDIDATES["heel"]) & set(NOT_YET_CANDIDATES)
-    assert set(CANDIDATES["forefoot"]) == set(ENTRIES)
+    assert set(CANDIDATES["forefoot"]) == set(ENTRIES) - {"two_feet"}      # not a candidate on any landing yet
     calibration = yaml.safe_load((ROOT / "pipeline" / "diagnosis" / "calibration.yaml").read_text())
     assert set(calibration["reduction_thresholds"]) - {"pair"} == set(candidates("heel"))
     for landing, section in calibration["landings"].items():
@@ -302,3 +302,28 @@ def test_a_batch_mixing_sets_with_and_without_the_reflex_states_integrates_each_
     for mapping, result in zip(sets, batch):
         alone = simulate(mapping, duration_s=0.05, output_rate_hz=2000.0)
         assert np.array_equal(result.table.grf_y_n.to_numpy(), alone.table.grf_y_n.to_numpy())
+
+
+def test_two_feet_landing_together_are_the_lumped_foot_and_the_second_heel_strikes_a_gap_later(base_tight):
+    """Each contact split in two at the same point, carrying 0.4 and 0.6 of the law with no gap: the
+    lumped foot's forces (to integrator accuracy). With a heel gap g, the second heel is compressed by
+    what the heel point is below -g, and first pushes no sooner than g / v0 (v0 the touchdown speed,
+    heel first from 0.43 m; the first heel brakes it)."""
+    split = seed_mapping()
+    for label, contact in list(split["components"].items()):
+        if contact["type"] == "contact":
+            split["components"][label + "_2"] = {**copy.deepcopy(contact), "force_share": 0.4}
+            contact["force_share"] = 0.6
+    table = simulate(split, **TIGHT).table
+    peak = base_tight.grf_y_n.max()
+    np.testing.assert_allclose(table.grf_y_n, base_tight.grf_y_n, atol=1e-6 * peak)
+    gap = 0.005
+    feet = simulate(ENTRIES["two_feet"].apply(seed_mapping(), heel_gap_m=gap), **TIGHT).table
+    v0 = math.sqrt(2 * 9.81 * 0.43)
+    np.testing.assert_allclose(feet.contact_heel_2_penetration_m, np.maximum(0.0, -(feet.heel_y_m + gap)),
+                               atol=1e-15)
+    np.testing.assert_allclose(feet.contact_heel_penetration_m, np.maximum(0.0, -feet.heel_y_m), atol=1e-15)
+    pushing = (feet.contact_heel_2_fy_n > 0).to_numpy()
+    assert gap / v0 <= feet.time_from_touchdown_s[pushing].iloc[0] < 0.010
+    assert feet.contact_metatarsal_heads_2_fy_n.max() > 0          # forefoot gap 0 by default: lands with the first
+    assert feet.contact_heel_fy_n.max() > feet.contact_heel_2_fy_n.max()

@@ -1,7 +1,11 @@
 """Ground contact at a named body point (the heel pad; the metatarsal heads are
 the same component at another point), docs/model-parameters.md:
 
-penetration x = max(0, -P_y), rate x' = -P'_y. Normal force
+penetration x = max(0, -(P_y + g)), rate x' = -P'_y, g the gap (``gap_m``, 0 by
+default: a sole g above the point, e.g. a second foot higher than the first,
+library entry two_feet). Every force below is times the contact's share s
+(``force_share``, 1 by default: one foot of two carries its share of the
+lumped pad's law, whose constants stay the lumped pad's). Normal force
 F_n = max(0, a x^b + c x^d x') while x > 0, else 0: it never pulls. This is the
 nonlinear spring-damper form used for heel pads (e.g. F = a x^b + c x^d x' as
 in the heel-pad models cited in model/params/pain_challis_2006.yaml).
@@ -63,6 +67,8 @@ class Contact(Component):
     bottoming_onset_m: float = 0.0              # x_b [m]
     hysteresis_fraction: float = 0.0            # h [-], 0 <= h < 1
     hysteresis_rate_scale_m_per_s: float = 0.05     # v [m/s]
+    gap_m: float = 0.0                          # g [m]: the sole this far above the point
+    force_share: float = 1.0                    # s [-]: the share of the law's forces this contact carries
     type_name = "contact"
 
     @property
@@ -73,7 +79,7 @@ class Contact(Component):
     def from_mapping(cls, value, path: str, *, label: str, plan) -> "Contact":
         value = mapping(value, path)
         only_keys(value, path, ("type", "body", "point", "normal", "friction", "pad_thickness_m", "bottoming",
-                                "hysteresis"),
+                                "hysteresis", "gap_m", "force_share"),
                   required=("body", "point", "normal", "friction", "pad_thickness_m"))
         body, point = value["body"], value["point"]
         if body not in plan.bodies:
@@ -98,6 +104,9 @@ class Contact(Component):
         if not exponent > 1.0:
             raise ParameterError(f"{path}.bottoming.exponent", "an exponent above 1 (a force with a continuous "
                                  "slope at the onset)", exponent)
+        share = number(value.get("force_share", 1.0), f"{path}.force_share", sign="positive")
+        if not share <= 1.0:
+            raise ParameterError(f"{path}.force_share", "a share of the pad's law from 0 to 1", share)
         return cls(
             label=label, body=body, point=point,
             a=number(normal["a"], f"{path}.normal.a", sign="non-negative"),
@@ -119,6 +128,8 @@ class Contact(Component):
             hysteresis_fraction=fraction,
             hysteresis_rate_scale_m_per_s=number(hysteresis.get("rate_scale_m_per_s", 0.05),
                                                  f"{path}.hysteresis.rate_scale_m_per_s", sign="positive"),
+            gap_m=number(value.get("gap_m", 0.0), f"{path}.gap_m", sign="non-negative"),
+            force_share=share,
         )
 
     def to_mapping(self) -> dict:
@@ -131,7 +142,8 @@ class Contact(Component):
                 "bottoming": {"stiffness": self.bottoming_stiffness, "exponent": self.bottoming_exponent,
                               "onset_m": self.bottoming_onset_m},
                 "hysteresis": {"fraction": self.hysteresis_fraction,
-                               "rate_scale_m_per_s": self.hysteresis_rate_scale_m_per_s}}
+                               "rate_scale_m_per_s": self.hysteresis_rate_scale_m_per_s},
+                "gap_m": self.gap_m, "force_share": self.force_share}
 
     def pack(self, assembly) -> PackedComponent:
         point = assembly.params.bodies[self.body].points[self.point]
@@ -143,7 +155,7 @@ class Contact(Component):
             params=(float(body), along, transverse, self.a, self.b, self.c, self.d, self.friction_coefficient,
                     self.friction_stiffness_n_per_m, self.friction_damping_n_s_per_m, self.pad_thickness_m,
                     self.bottoming_stiffness, self.bottoming_exponent, self.bottoming_onset_m,
-                    self.hysteresis_fraction, self.hysteresis_rate_scale_m_per_s),
+                    self.hysteresis_fraction, self.hysteresis_rate_scale_m_per_s, self.gap_m, self.force_share),
             initial_states=(touch_x,),
             outputs=(f"{prefix}_fx_n", f"{prefix}_fy_n", f"{prefix}_x_m", f"{prefix}_penetration_m"),
             ground_force=(f"{prefix}_fx_n", f"{prefix}_fy_n", f"{prefix}_x_m"),
@@ -157,7 +169,7 @@ def kernel(p, t, pos, vel, xs, wrench, dxs, out):
     px, py, vx, vy, wx, wy = body_point(pos, vel, body, p[1], p[2])
     a, b, c, d, mu, kt, ct = p[3], p[4], p[5], p[6], p[7], p[8], p[9]
     k_bottom, p_bottom, onset, h = p[11], p[12], p[13], p[14]
-    penetration = -py
+    penetration = -(py + p[16])
     fn = 0.0
     ft = 0.0
     elastic = 0.0
@@ -174,10 +186,13 @@ def kernel(p, t, pos, vel, xs, wrench, dxs, out):
         loaded = elastic
         if h > 0.0:
             loaded = elastic * (1.0 - h * 0.5 * (1.0 - math.tanh(-vy / p[15])))
-        fn = loaded + c * power_d * (-vy)
+        share = p[17]                           # 1 but for one foot of two (two_feet)
+        elastic *= share
+        energy *= share
+        fn = share * (loaded + c * power_d * (-vy))
         if fn < 0.0:
             fn = 0.0                            # the ground never pulls
-        ft = -(kt * (px - xs[0]) + ct * vx)
+        ft = -share * (kt * (px - xs[0]) + ct * vx)
         limit = mu * fn
         if ft > limit:
             ft = limit
@@ -218,22 +233,23 @@ def _point_along_step(p, pos0, vel0, pos1, vel1, h, f):
 def settle(p, pos0, vel0, pos1, vel1, h, xs):
     """After an accepted step of h [s] from body state (pos0, vel0) to (pos1, vel1):
     a point in the air takes its touch point along; a point that touched down
-    during the step gets the touch point where its height crossed zero (located
+    during the step gets the touch point where its height crossed -gap (located
     on the step's interpolant: the in-air rate dx/dt = vx switches off inside
     the step, which the step's error estimate does not see). Returns True if
     the touch point changed while in contact (the forces changed)."""
     body = int(p[0])
+    gap = p[16]
     px1, py1, _, _, _, _ = body_point(pos1, vel1, body, p[1], p[2])
-    if py1 >= 0.0:
+    if py1 + gap >= 0.0:
         xs[0] = px1                              # in the air: nothing depends on it
         return False
     _, py0, _, _, _, _ = body_point(pos0, vel0, body, p[1], p[2])
-    if py0 < 0.0:
+    if py0 + gap < 0.0:
         return False                             # was already in contact: it stays
-    lo, hi = 0.0, 1.0                            # y(lo) >= 0 > y(hi)
+    lo, hi = 0.0, 1.0                            # y(lo) + gap >= 0 > y(hi) + gap
     for _ in range(60):
         mid = 0.5 * (lo + hi)
-        if _point_along_step(p, pos0, vel0, pos1, vel1, h, mid)[1] >= 0.0:
+        if _point_along_step(p, pos0, vel0, pos1, vel1, h, mid)[1] + gap >= 0.0:
             lo = mid
         else:
             hi = mid

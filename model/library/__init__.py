@@ -24,21 +24,23 @@ from collections.abc import Mapping
 
 from model.errors import ParameterError
 from model.library import (arm_mass, cubic_coupling, heel_pad_bottoming, heel_pad_hysteresis, plate_dynamics,
-                           stretch_reflex, torque_onset, viscera)
+                           stretch_reflex, torque_onset, two_feet, viscera)
 from model.library.extension import Extension, Parameter, Signature, normalized
 from model.library.signature import measure_extension, measure_signature
 
 EXTENSIONS = {module.EXTENSION.name: module.EXTENSION
               for module in (viscera, heel_pad_bottoming, heel_pad_hysteresis, torque_onset, arm_mass,
                              cubic_coupling, plate_dynamics)}
-ENTRIES = {**EXTENSIONS, stretch_reflex.NAME: stretch_reflex.EXTENSION}
+ENTRIES = {**EXTENSIONS, stretch_reflex.NAME: stretch_reflex.EXTENSION, two_feet.NAME: two_feet.EXTENSION}
 # landing (the diagnosis's rank record: heel | forefoot) -> the entries it tries, in the library's order.
 # The reflex only where the muscles are pre-activated and stretched by a landing on the forefoot, and
 # only there is it swept and calibrated (benchmarks/diagnosis/suite.yaml, forefoot subsets).
 CANDIDATES = {"heel": tuple(EXTENSIONS), "forefoot": tuple(EXTENSIONS) + (stretch_reflex.NAME,)}
 # name -> for which landings it is not tried, and why
 NOT_YET_CANDIDATES = {stretch_reflex.NAME: "heel-first landings: not swept on them by the diagnosis benchmark and "
-                                           "without a threshold calibrated on them"}
+                                           "without a threshold calibrated on them",
+                      two_feet.NAME: "any landing: not yet swept by the diagnosis benchmark, so without a threshold "
+                                     "calibrated on it; fitted by hand (docs/diagnosis.md, the OpenCap drop jumps)"}
 
 __all__ = ["CANDIDATES", "ENTRIES", "EXTENSIONS", "NOT_YET_CANDIDATES", "Extension", "Parameter", "Signature",
            "apply_all", "candidates", "measure_extension", "measure_signature"]

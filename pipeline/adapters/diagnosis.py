@@ -12,7 +12,9 @@ import sys
 from pathlib import Path
 
 
+from model.errors import ParameterError
 from model.files import read_parameter_file
+from model.library import ENTRIES
 from pipeline import bodymass, settings
 from pipeline.adapters import files
 from pipeline.adapters.fit import STAGED_OPTION_NAMES, staged_options
@@ -183,6 +185,34 @@ def diagnose_refit(*, base, ranking, slot, out, params_out, **inputs):
     record = stage.refit_slot(_slot_context(ranked, base, inputs), ranked, slot=slot, progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
+
+
+def diagnose_entry(*, base, ranking, entry, values, out, params_out, **inputs):
+    """One library entry of the user's choice refitted as a candidate (stage.refit_entry)."""
+    ranked = files.read_json(ranking)
+    chosen = {}
+    for item in values or []:
+        key, sep, number = item.partition("=")
+        try:
+            chosen[key] = float(number)
+        except ValueError:
+            raise InputError("command line", "--values", "name=number pairs, e.g. heel_gap_m=0.005", item) from None
+        if not sep:
+            raise InputError("command line", "--values", "name=number pairs, e.g. heel_gap_m=0.005", item)
+    if entry not in ENTRIES:
+        raise InputError("command line", "--entry", f"a library entry, one of {sorted(ENTRIES)}", repr(entry))
+    try:
+        ENTRIES[entry].values(read_parameter_file(base).to_mapping(), chosen)     # names and bounds, one line
+    except ParameterError as error:
+        raise InputError("command line", f"--entry {entry} --values: {error.path}", error.expected,
+                         error.got) from None
+    record = stage.refit_entry(_slot_context(ranked, base, inputs), ranked, entry, values=chosen, progress=_say)
+    files.write_json(out, _stored(record))
+    files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
+    if "skipped" not in record:
+        print(f"{entry}: held-out RMS error over the span {ranked['base']['rms_percent']:.2f} -> "
+              f"{record['rms_percent']:.2f} % of the peak (reduction {record['reduction']:.3f}; no calibrated "
+              f"threshold is applied)")
 
 
 def diagnose_pair(*, base, ranking, singles, calibration, out, params_out, **inputs):

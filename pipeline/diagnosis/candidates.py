@@ -20,10 +20,12 @@ from __future__ import annotations
 
 import itertools
 import math
+from dataclasses import replace
 
 import numpy as np
 
 from model import parameter_value, updated
+from model.library import two_feet
 from pipeline.fit.problem import LINEAR, LOG, FreeParameter
 
 PROBE_FRACTION = 0.5
@@ -118,6 +120,9 @@ def free_parameters(name: str, params) -> list[FreeParameter]:
                      if f"{c}.{d}" != f"{main}.axial")
         return [FreeParameter(f"{main}.axial.k3_n_per_m3", 0.02 * ref, 10.0 * ref, scale=LOG, stage="extension",
                               tied=tied)]
+    if name == "two_feet":
+        twins = [label for label in contacts if _twin(label) in set(contacts)]
+        return [FreeParameter(f"{_twin(label)}.gap_m", 0.0, 0.03, scale=LINEAR, stage="extension") for label in twins]
     if name == "plate_dynamics":
         return [FreeParameter("force_plate.plate_response_time_s", 1.0 / (2 * math.pi * 1500), 1.06e-3, scale=LOG,
                               stage="extension"),
@@ -125,6 +130,23 @@ def free_parameters(name: str, params) -> list[FreeParameter]:
                 FreeParameter("force_plate.amplifier_response_time_s", 1.0 / (2 * math.pi * 3000),
                               1.0 / (2 * math.pi * 100), scale=LOG, stage="extension")]
     raise KeyError(name)
+
+
+def _twin(label: str) -> str:
+    return label + two_feet.SECOND
+
+
+def with_twins(base_free: list, params) -> list:
+    """The base's free parameters with each contact's second-foot twin (two_feet) tied to it: the
+    refit moves both feet's pad constants (the lumped pad's, each foot carrying its share of the
+    law) together."""
+    labels = set(_labels(params, "contact"))
+    out = []
+    for p in base_free:
+        extra = tuple(_twin(a.split(".", 1)[0]) + "." + a.split(".", 1)[1] for a in (p.address,) + p.tied
+                      if a.split(".", 1)[0] in labels and _twin(a.split(".", 1)[0]) in labels)
+        out.append(replace(p, tied=p.tied + extra) if extra else p)
+    return out
 
 
 def clip_start(free: list, params) -> dict:
@@ -165,6 +187,16 @@ def read_back(name: str, params) -> dict:
         main = main_coupling(params)
         return {"stiffening": value(f"{main}.axial.k3_n_per_m3") * REFERENCE_DISPLACEMENT_M ** 2
                 / value(f"{main}.axial.k1_n_per_m")}
+    if name == "two_feet":
+        twins = [label for label in contacts if _twin(label) in set(contacts)]
+        component = {c.label: c for c in params.components}
+        heel = max(twins, key=lambda label: params.bodies[component[label].body].points[component[label].point][0])
+        gap = value(f"{_twin(heel)}.gap_m")
+        others = [value(f"{_twin(label)}.gap_m") for label in twins if label != heel]
+        first, second = value(f"{heel}.force_share"), value(f"{_twin(heel)}.force_share")
+        return {"heel_gap_m": gap,
+                "forefoot_gap_fraction": (max(others) / gap if gap > 0 else math.nan) if others else 0.0,
+                "first_foot_share": first / (first + second)}
     if name == "plate_dynamics":
         tau = value("force_plate.plate_response_time_s")
         return {"response_time_s": tau, "damping_ratio": value("force_plate.plate_damping_ratio"),
@@ -176,7 +208,7 @@ def read_back(name: str, params) -> dict:
 # sd (positive parameters in ln, so the interval stays positive)
 Z95 = 1.959963984540054
 WIDEST_FACTOR = 1e3        # a positive parameter whose interval spans more than this either way: not identifiable
-UNIT_SUFFIXES = (("_n_per_m2", "N/m^2"), ("_m_per_s", "m/s"), ("_kg", "kg"), ("_hz", "Hz"), ("_s", "s"))
+UNIT_SUFFIXES = (("_n_per_m2", "N/m^2"), ("_m_per_s", "m/s"), ("_kg", "kg"), ("_hz", "Hz"), ("_s", "s"), ("_m", "m"))
 
 
 def unit_of(parameter: str) -> str:
@@ -218,7 +250,12 @@ def parameter_intervals(name: str, fit, uncertainty: dict, /, *, step: float = 1
         moved_by = [free[j].address for j in np.flatnonzero(np.abs(g) > 1e-9)]
         entry = {"value": float(v), "unit": unit_of(q), "low": None, "high": None, "refitted": bool(moved_by),
                  "identifiable": None}
-        if moved_by:
+        unseen = [a for a in moved_by if any(item["address"] == a and "do not depend" in item["reason"]
+                                             for item in uncertainty.get("not_identifiable", []))]
+        if unseen:
+            # the fitted landing never felt it (e.g. a second foot that never touched): no interval
+            entry.update(identifiable=False, note=f"the fitted landing does not depend on {', '.join(unseen)}")
+        elif moved_by:
             s = math.sqrt(max(float(g @ covariance @ g), 0.0))
             if v > 0 and Z95 * s > math.log(WIDEST_FACTOR):
                 # a linearised interval wider than this says only that the data do not fix the value

@@ -28,7 +28,7 @@ import numpy as np
 
 from model import parse_parameters, simulate
 from model.library import ENTRIES
-from pipeline.diagnosis.candidates import clip_start, free_parameters, outer_grid, read_back
+from pipeline.diagnosis.candidates import clip_start, free_parameters, outer_grid, read_back, with_twins
 from pipeline.fit.engine import fit
 from pipeline.fit.metrics import grf_metrics
 from pipeline.fit.problem import Objective, time_shift_parameters
@@ -135,7 +135,7 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
         added = [p for name in names for p in free_parameters(name, params)]
         start = clip_start(added, params)
         added = [replace(p, start=start[p.address]) for p in added]
-        free = list(base_free) + added + time_shift_parameters(fit_trials, starts=shifts)
+        free = with_twins(base_free, params) + added + time_shift_parameters(fit_trials, starts=shifts)
         result = fit(params, free=free, trials=fit_trials,
                      objective=replace(objective, priors=tuple(priors)),
                      max_evaluations=max_evaluations, progress=say)

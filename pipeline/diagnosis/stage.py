@@ -25,7 +25,7 @@ import math
 import numpy as np
 
 from model import simulate
-from model.library import candidates
+from model.library import ENTRIES, candidates
 from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.candidates import parameter_intervals
 from pipeline.diagnosis.features import state_features
@@ -287,6 +287,26 @@ def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_
     if progress is not None:
         progress(f"slot {slot + 1} of {top}: {ranked[slot]['name']} (score {ranked[slot]['score']:.2f})")
     return {"slot": slot, **_candidate(context, ranking, [ranked[slot]["name"]], progress)}
+
+
+def refit_entry(context: Context, ranking: dict, name: str, /, *, values: dict | None = None,
+                progress=None) -> dict:
+    """Any library entry refitted as a candidate is (a modeller's own try, or an entry not yet a
+    candidate on this landing: model.library.NOT_YET_CANDIDATES), started at the score test's
+    linearised size where it ranked the entry, else at ``values`` over the entry's defaults. Its
+    record is a slot's; with no calibrated threshold it is a measurement, not a verdict."""
+    if name not in ENTRIES:
+        raise InputError(None, "entry", f"a library entry, one of {sorted(ENTRIES)}", repr(name))
+    if not ranking["held_out"]:
+        return {"slot": "entry", "skipped": NO_HELD_OUT}
+    probes = {r["name"]: r for r in ranking["ranked"]}
+    if name not in probes or values:
+        chosen = {**ENTRIES[name].defaults(context.base), **(values or {})}
+        ENTRIES[name].values(context.base.to_mapping(), chosen)          # a value outside its bounds: one line
+        probes = {**probes, name: {"name": name, "values": chosen, "size_factor": 1.0}}
+    if progress is not None:
+        progress(f"entry {name}, started at " + ", ".join(f"{k} {v:.4g}" for k, v in probes[name]["values"].items()))
+    return {"slot": "entry", **_candidate(context, {**ranking, "ranked": list(probes.values())}, [name], progress)}
 
 
 def explains(candidate: dict, ranking: dict, thresholds: dict) -> bool:

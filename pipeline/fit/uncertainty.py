@@ -81,6 +81,7 @@ def bootstrap(result, /, *, replicates: int = DEFAULT_REPLICATES, seed: int = DE
     rng = np.random.default_rng(seed)
     # columns scaled to unit norm first: natural units differ by orders of magnitude (seconds vs ln)
     norms = np.linalg.norm(J, axis=0)
+    unseen = {addresses[j] for j in np.flatnonzero(norms == 0)}     # the residuals do not depend on it
     norms[norms == 0] = 1.0
     scaled = J / norms
     inverse = np.linalg.pinv(scaled.T @ scaled, rcond=1e-12, hermitian=True) / np.outer(norms, norms)
@@ -116,7 +117,11 @@ def bootstrap(result, /, *, replicates: int = DEFAULT_REPLICATES, seed: int = DE
     for p, sd in zip(free, sd_natural):
         if p.bound_reached(values[p.address]):
             at_bound.append(p.address)
-        if p.address in prior_sd:
+        if p.address in unseen:
+            # its sd would read 0 (no draw moves it): a zero-width interval of a value the data never saw
+            not_identifiable.append({"address": p.address, "reason": "the fitted residuals do not depend on it "
+                                     "(a zero Jacobian column): the data say nothing of it"})
+        elif p.address in prior_sd:
             ratio = sd / prior_sd[p.address]
             if ratio > PRIOR_SD_RATIO:
                 not_identifiable.append({"address": p.address, "reason":
@@ -143,7 +148,8 @@ def bootstrap(result, /, *, replicates: int = DEFAULT_REPLICATES, seed: int = DE
                         for i, a in enumerate(addresses)},
         "tradeoff_pairs": pairs, "threshold_r": TRADEOFF_R,
         "not_identifiable": not_identifiable, "at_bound": at_bound,
-        "criteria": (f"trade-off: |r| >= {TRADEOFF_R}; not identifiable: sd > {PRIOR_SD_RATIO} x prior sd "
+        "criteria": (f"trade-off: |r| >= {TRADEOFF_R}; not identifiable: the residuals do not depend on it, "
+                     f"sd > {PRIOR_SD_RATIO} x prior sd "
                      f"(with a prior), sd > {LOG_SD_LIMIT} in ln (log scale, no prior), sd > "
                      f"{LINEAR_WIDTH_FRACTION} x bound width (linear, no prior)"),
     }

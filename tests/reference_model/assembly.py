@@ -74,6 +74,8 @@ class Contact:
     damping_n_s_per_m: float
     bottoming: tuple = (0.0, 2.0, 0.0)      # (k_b [N/m^p], p, x_b [m]): + k_b (x - x_b)^p beyond x_b
     hysteresis: tuple = (0.0, 0.05)         # (h, v [m/s]): elastic part x (1 - h (1 - tanh(xdot / v)) / 2)
+    gap_m: float = 0.0                      # the sole this far above the point: it touches at height -gap
+    share: float = 1.0                      # every force of the law times this (one foot of two)
 
 
 @dataclass(frozen=True)
@@ -188,7 +190,8 @@ def build_system(params: dict, /, *, variant: str, rigid_method: str = "merge") 
                                     float(fr["mu"]), float(fr["stiffness_n_per_m"]), float(fr["damping_n_s_per_m"]),
                                     (float(bottom.get("stiffness", 0.0)), float(bottom.get("exponent", 2.0)),
                                      float(bottom.get("onset_m", 0.0))),
-                                    (float(hyst.get("fraction", 0.0)), float(hyst.get("rate_scale_m_per_s", 0.05)))))
+                                    (float(hyst.get("fraction", 0.0)), float(hyst.get("rate_scale_m_per_s", 0.05))),
+                                    float(comp.get("gap_m", 0.0)), float(comp.get("force_share", 1.0))))
         else:
             raise ValueError(f"unknown component type {kind!r}")
     return System(tuple(bodies), tuple(joints), tuple(couplings), tuple(torques), tuple(contacts),

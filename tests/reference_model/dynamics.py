@@ -103,13 +103,14 @@ def energy(system: System, q, v, *, anchors, reference_angles) -> float:
         total += 0.5 * tg.stiffness_n_m_per_rad * delta ** 2 - tg.initial_torque_n_m * delta
     for contact, anchor in zip(system.contacts, anchors):
         position, _, _ = point_kinematics(q, v, contact.body, contact.point)
-        depth = max(0.0, -position[1])
+        depth = max(0.0, -(position[1] + contact.gap_m))
         if anchor is not None and depth > 0.0:
             a, b, _, _ = contact.normal
             k_b, p_b, onset = contact.bottoming
-            total += a * depth ** (b + 1) / (b + 1) + 0.5 * contact.stiffness_n_per_m * (position[0] - anchor) ** 2
+            total += contact.share * (a * depth ** (b + 1) / (b + 1)
+                                      + 0.5 * contact.stiffness_n_per_m * (position[0] - anchor) ** 2)
             if depth > onset:
-                total += k_b * (depth - onset) ** (p_b + 1) / (p_b + 1)
+                total += contact.share * k_b * (depth - onset) ** (p_b + 1) / (p_b + 1)
     return total
 
 
@@ -128,7 +129,7 @@ def integrate(system: System, q0, v0, /, *, times_s, rtol=1e-10, atol=1e-12, met
     anchors = []
     for contact in system.contacts:
         position, _, _ = point_kinematics(q0, v0, contact.body, contact.point)
-        anchors.append(float(position[0]) if position[1] <= 1e-12 else None)
+        anchors.append(float(position[0]) if position[1] + contact.gap_m <= 1e-12 else None)
     breaks = sorted({tg.onset_s for tg in system.torques if times_s[0] < tg.onset_s < times_s[-1]})
     rows, t, y = [], float(times_s[0]), np.concatenate([q0, v0])
 
@@ -174,7 +175,7 @@ def integrate(system: System, q0, v0, /, *, times_s, rtol=1e-10, atol=1e-12, met
 def _height_event(system, contact, n, *, falling):
     """Terminal event when the contact point crosses the ground, downward if ``falling``."""
     def height(t, y):
-        return point_kinematics(y[:n], y[n:], contact.body, contact.point)[0][1]
+        return point_kinematics(y[:n], y[n:], contact.body, contact.point)[0][1] + contact.gap_m
     height.terminal, height.direction = True, (-1.0 if falling else 1.0)
     return height
 

@@ -100,7 +100,7 @@ def contact_force(contact, position, velocity, anchor_x) -> np.ndarray:
 
     ``anchor_x`` is where the point touched down last [m] (None: in the air).
     """
-    depth = -position[1]
+    depth = -(position[1] + contact.gap_m)
     if depth <= 0.0 or anchor_x is None:
         return np.zeros(2)
     a, b, c, d = contact.normal
@@ -109,9 +109,10 @@ def contact_force(contact, position, velocity, anchor_x) -> np.ndarray:
     rate = -velocity[1]
     elastic = a * depth ** b + (k_b * (depth - onset) ** p_b if depth > onset else 0.0)
     elastic *= 1.0 - h * 0.5 * (1.0 - math.tanh(rate / v_h))
-    normal = max(0.0, elastic + c * depth ** d * rate)
+    normal = contact.share * max(0.0, elastic + c * depth ** d * rate)
     limit = contact.mu * normal
-    tangential = -contact.stiffness_n_per_m * (position[0] - anchor_x) - contact.damping_n_s_per_m * velocity[0]
+    tangential = contact.share * (-contact.stiffness_n_per_m * (position[0] - anchor_x)
+                                  - contact.damping_n_s_per_m * velocity[0])
     return np.array([min(limit, max(-limit, tangential)), normal])
 
 
