@@ -128,6 +128,8 @@ truth:
       pad_thickness_m: 0.018
       bottoming: {stiffness: 0.0, exponent: 2.0, onset_m: 0.0}
       hysteresis: {fraction: 0.0, rate_scale_m_per_s: 0.05}
+      gap_m: 0.0
+      force_share: 1.0
     metatarsal_heads:
       type: contact
       body: foot
@@ -137,6 +139,8 @@ truth:
       pad_thickness_m: 0.015
       bottoming: {stiffness: 0.0, exponent: 2.0, onset_m: 0.0}
       hysteresis: {fraction: 0.0, rate_scale_m_per_s: 0.05}
+      gap_m: 0.0
+      force_share: 1.0
     viscera_coupling:
       type: soft_tissue_coupling
       body: viscera
