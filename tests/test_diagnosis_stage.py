@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from benchmarks.diagnosis.cases import build_case
@@ -202,3 +203,26 @@ def test_a_forefoot_landing_refits_each_pad_on_its_own():
     assert pads("heel", own) == tied and pads("forefoot", StagedOptions()) == tied
     assert pads("forefoot", own) == {"heel.normal.a": (), "heel.normal.c": (),
                                      "metatarsal_heads.normal.a": (), "metatarsal_heads.normal.c": ()}
+
+
+def test_a_second_foots_gap_is_bounded_so_that_it_lands():
+    """two_feet's refit frees each second-foot contact's gap, at most SECOND_FOOT_REACH of how far the
+    first foot's pad is compressed on the fitted landing (select.contact_reach measures it), else the
+    library's bound."""
+    from model import parse_parameters
+    from model.files import read_parameter_file
+    from model.library import ENTRIES
+    from pipeline.diagnosis.candidates import SECOND_FOOT_REACH, free_parameters
+    from pipeline.diagnosis.select import contact_reach
+    from pipeline.fit.problem import TrialData
+
+    base = read_parameter_file(REPO / "model" / "params" / "pain_challis_2006.yaml")
+    params = parse_parameters(ENTRIES["two_feet"].apply(base.to_mapping(), heel_gap_m=0.002))
+    trial = TrialData("drop", base.to_mapping()["initial"], np.zeros(3), np.zeros(3))
+    reach = contact_reach(base, [trial], span_s=0.1, rate_hz=4800.0)
+    assert 0.003 < reach["heel"] <= 0.018                     # the seed's heel pad: mm, within its 18 mm
+    bounded = {p.address: p.upper for p in free_parameters("two_feet", params, reach=reach)}
+    assert bounded == {"heel_2.gap_m": pytest.approx(SECOND_FOOT_REACH * reach["heel"]),
+                       "metatarsal_heads_2.gap_m": pytest.approx(max(SECOND_FOOT_REACH * reach["metatarsal_heads"],
+                                                                     1e-4))}
+    assert {p.upper for p in free_parameters("two_feet", params)} == {0.03}

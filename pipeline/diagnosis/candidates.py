@@ -32,6 +32,10 @@ PROBE_FRACTION = 0.5
 MASS_GRID = (1.0,)
 REFERENCE_DISPLACEMENT_M = 0.02     # cubic_coupling's d_ref (model/library/cubic_coupling.py)
 RIDERS = {"viscera": "viscera", "arm_mass": "arms"}
+# two_feet's refit: a second foot's gap at most this share of the first foot's largest compression on the
+# fitted landing, so that the second foot lands (a second foot held off the ground is one foot with part of
+# the pad: a softer pad, which the refit would otherwise find in its place: docs/diagnosis.md)
+SECOND_FOOT_REACH = 0.8
 
 
 def _middles(p, default):
@@ -73,8 +77,11 @@ def main_coupling(params) -> str:
     return max(couplings, key=lambda c: params.bodies[c.body].mass_kg).label
 
 
-def free_parameters(name: str, params) -> list[FreeParameter]:
-    """The addresses the refit frees for extension ``name`` on ``params`` (it applied already)."""
+def free_parameters(name: str, params, *, reach: dict | None = None) -> list[FreeParameter]:
+    """The addresses the refit frees for extension ``name`` on ``params`` (it applied already).
+    reach: contact label -> its largest compression [m] on the fitted landings in the base (two_feet:
+    a second foot's gap stays below SECOND_FOOT_REACH of it, so the second foot lands; None: the
+    library's bound)."""
     value = lambda address: float(parameter_value(params, address))     # noqa: E731
     if name in RIDERS:
         rider = RIDERS[name]
@@ -122,7 +129,11 @@ def free_parameters(name: str, params) -> list[FreeParameter]:
                               tied=tied)]
     if name == "two_feet":
         twins = [label for label in contacts if _twin(label) in set(contacts)]
-        return [FreeParameter(f"{_twin(label)}.gap_m", 0.0, 0.03, scale=LINEAR, stage="extension") for label in twins]
+        bound = next(p.high for p in two_feet.PARAMETERS if p.name == "heel_gap_m")
+        return [FreeParameter(f"{_twin(label)}.gap_m", 0.0,
+                              bound if reach is None else max(min(bound, SECOND_FOOT_REACH * reach.get(label, 0.0)),
+                                                              1e-4),
+                              scale=LINEAR, stage="extension") for label in twins]
     if name == "plate_dynamics":
         return [FreeParameter("force_plate.plate_response_time_s", 1.0 / (2 * math.pi * 1500), 1.06e-3, scale=LOG,
                               stage="extension"),

@@ -96,6 +96,19 @@ def bic(params, trials, *, shifts: dict, noise_n: float, rate_hz: float, added: 
     return {"chi2": chi2, "n": n, "k_added": added, "bic": chi2 + added * math.log(n)}
 
 
+def contact_reach(params, trials, *, span_s: float, rate_hz: float) -> dict:
+    """contact label -> its largest compression [m] over ``trials`` (each from its own touchdown
+    state, 0 to span_s): how far below the ground each pad goes in ``params``."""
+    out = {}
+    for trial in trials:
+        table = simulate(params.with_initial(trial.initial), duration_s=span_s, output_rate_hz=rate_hz).table
+        for c in params.components:
+            if c.type_name == "contact":
+                depth = float(np.nanmax(table[f"contact_{c.label}_penetration_m"]))
+                out[c.label] = max(out.get(c.label, 0.0), depth)
+    return out
+
+
 def mean_rms(metrics: dict, window: str = "span") -> float:
     return float(np.mean([m["rms_error_percent"][window] for m in metrics.values()]))
 
@@ -119,6 +132,7 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
         values[size.name] = min(max(estimate, 1e-3 * size.high), 0.9 * size.high)
         starts[name] = values
     grids = [outer_grid(name, starts[name][ENTRIES[name].size], ENTRIES[name]) for name in names]
+    reach = contact_reach(base, fit_trials, span_s=objective.end_s, rate_hz=rate_hz) if "two_feet" in names else None
     best = None
     combos = list(_product(grids))
     title = " + ".join(names)
@@ -132,7 +146,7 @@ def refit(base, names, /, *, probes: dict, base_free, priors, fit_trials, held_o
         for name, outer in zip(names, combo):
             extended = ENTRIES[name].apply(extended, **{**starts[name], **outer})
         params = parse_parameters(extended)
-        added = [p for name in names for p in free_parameters(name, params)]
+        added = [p for name in names for p in free_parameters(name, params, reach=reach)]
         start = clip_start(added, params)
         added = [replace(p, start=start[p.address]) for p in added]
         free = with_twins(base_free, params) + added + time_shift_parameters(fit_trials, starts=shifts)
