@@ -291,8 +291,8 @@ def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_
 
 def refit_entry(context: Context, ranking: dict, name: str, /, *, values: dict | None = None,
                 progress=None) -> dict:
-    """Any library entry refitted as a candidate is (a modeller's own try, or an entry not yet a
-    candidate on this landing: model.library.NOT_YET_CANDIDATES), started at the score test's
+    """Any library entry refitted the way a candidate is (a modeller's own try, or an entry not yet
+    a candidate on this landing: model.library.NOT_YET_CANDIDATES), started at the score test's
     linearised size where it ranked the entry, else at ``values`` over the entry's defaults. Its
     record is a slot's; with no calibrated threshold it is a measurement, not a verdict."""
     if name not in ENTRIES:
