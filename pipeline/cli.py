@@ -241,6 +241,9 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--entry", required=True, help="a library entry (docs/physics-library.md), e.g. two_feet")
     p.add_argument("--values", nargs="*", default=[], metavar="NAME=NUMBER",
                    help="its starting values (default: the score test's, else the entry's defaults)")
+    p.add_argument("--plate-weight", type=float, default=None, metavar="W",
+                   help="also fit each foot's vertical GRF to its own plate's, weighted W against the summed "
+                        "GRF (a two-footed entry, feet on plates of their own; default: the summed GRF only)")
     p.add_argument("--out", required=True)
     p.add_argument("--params-out", required=True, help="the refitted parameter set")
     p = commands.add_parser("diagnose-pair", help="diagnosis job 3: refit the best two together when needed")

@@ -177,6 +177,8 @@ def test_an_entry_refitted_by_hand_is_the_slot_refit_and_bad_values_are_one_line
                             r"from 0 to 0\.03"),
                            (("--entry", "two_feet", "--values", "heel_gap_m"),
                             r"^error: command line: --values: expected name=number pairs"),
+                           (("--entry", "two_feet", "--plate-weight", "-1"),
+                            r"^error: command line: --plate-weight: expected a positive number"),
                            (("--entry", "wings"), r"^error: command line: --entry: expected a library entry, one of \[")):
         result = subprocess.run(_entry_command(folder, *extra, "--out", str(tmp_path / "bad.json"),
                                                "--params-out", str(tmp_path / "bad.yaml")),

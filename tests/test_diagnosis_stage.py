@@ -224,5 +224,6 @@ def test_a_second_foots_gap_is_bounded_so_that_it_lands():
     bounded = {p.address: p.upper for p in free_parameters("two_feet", params, reach=reach)}
     assert bounded == {"heel_2.gap_m": pytest.approx(SECOND_FOOT_REACH * reach["heel"]),
                        "metatarsal_heads_2.gap_m": pytest.approx(max(SECOND_FOOT_REACH * reach["metatarsal_heads"],
-                                                                     1e-4))}
-    assert {p.upper for p in free_parameters("two_feet", params)} == {0.03}
+                                                                     1e-4)),
+                       "heel.force_share": 0.8}            # the first foot's share, library bounds 0.2-0.8
+    assert {p.upper for p in free_parameters("two_feet", params) if p.address.endswith("gap_m")} == {0.03}

@@ -32,9 +32,11 @@ PARAMETERS = (
               "ESTIMATE: default 0, the forefeet landing together and the second heel coming down later "
               "(the foot's rotation onto the heel differs); up to twice the heel's (a second foot landing "
               "flatter)"),
-    Parameter("first_foot_share", "the share of each pad's constants the first foot keeps", 0.5, 0.3, 0.7,
-              "ESTIMATE: two alike feet halve the lumped pad (0.5); 0.3-0.7 allows one foot up to about twice "
-              "as stiff as the other"),
+    Parameter("first_foot_share", "the share of each pad's constants the first foot keeps", 0.5, 0.2, 0.8,
+              "ESTIMATE: two alike feet halve the lumped pad (0.5); 0.2-0.8 allows one foot up to four times "
+              "as stiff as the other, about what a foot on each plate shows: OpenCap subject 5's right plate "
+              "carried 64-66 % of the summed peak in both drop jumps, and a refit bounded at 0.3-0.7 ended "
+              "at the bound"),
 )
 
 
@@ -64,6 +66,14 @@ def _build(mapping, values):
         twin["gap_m"] = float(contact.get("gap_m", 0.0)) + gap
         mapping["components"][second] = twin
     return mapping
+
+
+def feet(contact_labels) -> tuple[list, list]:
+    """The first and the second foot's contact labels of a model this entry built; with one foot
+    (the base, or the entry at size zero) the second list is empty."""
+    labels = set(contact_labels)
+    second = [label for label in contact_labels if label.endswith(SECOND) and label[:-len(SECOND)] in labels]
+    return [label for label in contact_labels if label not in second], second
 
 
 def _added(mapping):

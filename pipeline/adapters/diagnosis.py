@@ -8,9 +8,9 @@ diagnosis.json and the figures); ``diagnose`` runs all in one process.
 """
 from __future__ import annotations
 
+import math
 import sys
 from pathlib import Path
-
 
 from model.errors import ParameterError
 from model.files import read_parameter_file
@@ -187,7 +187,7 @@ def diagnose_refit(*, base, ranking, slot, out, params_out, **inputs):
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
 
-def diagnose_entry(*, base, ranking, entry, values, out, params_out, **inputs):
+def diagnose_entry(*, base, ranking, entry, values, out, params_out, plate_weight=None, **inputs):
     """One library entry of the user's choice refitted as a candidate (stage.refit_entry)."""
     ranked = files.read_json(ranking)
     chosen = {}
@@ -206,13 +206,21 @@ def diagnose_entry(*, base, ranking, entry, values, out, params_out, **inputs):
     except ParameterError as error:
         raise InputError("command line", f"--entry {entry} --values: {error.path}", error.expected,
                          error.got) from None
-    record = stage.refit_entry(_slot_context(ranked, base, inputs), ranked, entry, values=chosen, progress=_say)
+    if plate_weight is not None and not (math.isfinite(plate_weight) and plate_weight > 0):
+        raise InputError("command line", "--plate-weight", "a positive number", plate_weight)
+    record = stage.refit_entry(_slot_context(ranked, base, inputs), ranked, entry, values=chosen,
+                               plate_weight=plate_weight, progress=_say)
     files.write_json(out, _stored(record))
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
     if "skipped" not in record:
         print(f"{entry}: held-out RMS error over the span {ranked['base']['rms_percent']:.2f} -> "
               f"{record['rms_percent']:.2f} % of the peak (reduction {record['reduction']:.3f}; no calibrated "
               f"threshold is applied)")
+        for trial, errors in (record.get("plates") or {}).items():
+            print(f"{trial} ({errors['role'].replace('_', '-')}), each foot's RMS error against its plate, % of "
+                  "the summed peak: " + ", ".join(f"{plate} {errors['base'][plate]:.2f} -> {value:.2f}"
+                                                  for plate, value in errors["refit"].items())
+                  + " (base: the lumped force halved)")
 
 
 def diagnose_pair(*, base, ranking, singles, calibration, out, params_out, **inputs):

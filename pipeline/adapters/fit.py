@@ -9,6 +9,7 @@ from model.errors import ParameterError
 from model.files import read_parameter_file
 from pipeline import bodymass
 from pipeline.adapters import files
+from pipeline.adapters.forces import plate_series
 from pipeline.errors import InputError
 from pipeline.fit import impact_tests
 from pipeline.fit.stage import FitOptions, fit_subject, landing_trial
@@ -40,7 +41,7 @@ def _read_trial(name, touchdown_path, landing_path, grf, params):
     trial = landing_trial(name, initial=document["initial"], time_s=rows["time_from_touchdown_s"].to_numpy(),
                           grf_n=rows["vertical_n"].to_numpy(), angles_deg=angles,
                           angle_time_s=landing.get("after_touchdown_s", 0.040),
-                          angle_track_deg=landing.get("angles_track_deg"))
+                          angle_track_deg=landing.get("angles_track_deg"), plate_grf_n=plate_series(rows))
     return trial, landing.get("angles_touchdown_deg") or {}
 
 

@@ -13,6 +13,8 @@ from pipeline.adapters.subject import load_subject
 from pipeline import plausibility
 from pipeline.errors import InputError, warn
 
+PLATE_COLUMN_PREFIX, PLATE_COLUMN_SUFFIX = "plate_", "_vertical_n"     # forces.csv: one plate's vertical force
+
 
 def corrected_plates(table_path, meta_path, *, cop_threshold_n, require_unloaded, max_unloaded_n=50.0):
     """A trial's plates (forces_raw), checked, with the baseline removed; a baseline report and the meta.
@@ -101,6 +103,29 @@ def _contact_summary(vertical, time_s, *, threshold_n, min_flight_s, source):
             "peak_vertical_n": float(vertical[peak]), "time_to_peak_s": float(time_s[peak] - contact.touchdown_s)}
 
 
+def plate_columns(plates, landings) -> dict:
+    """Each loaded plate's own vertical force [N] (baseline removed), as forces.csv columns
+    ``plate_<name>_vertical_n``, when two or more plates took the landing's load (a foot on each:
+    what a two-footed model is compared with, pipeline.fit.residuals.plate_residuals); none else."""
+    if len(landings) < 2:
+        return {}
+    loaded = {landing["plate"] for landing in landings}
+    return {f"{PLATE_COLUMN_PREFIX}{plate.name}{PLATE_COLUMN_SUFFIX}": _vertical(plate, plates.vertical_axis)
+            for plate in plates.plates if plate.name in loaded}
+
+
+def plate_series(frame) -> dict:
+    """{plate name: its vertical force [N]} from a table holding :func:`plate_columns`'s columns
+    (forces.csv, landing_grf.csv rows of one trial); a plate with no value in these rows is left out."""
+    out = {}
+    for column in frame.columns:
+        if column.startswith(PLATE_COLUMN_PREFIX) and column.endswith(PLATE_COLUMN_SUFFIX):
+            values = frame[column].to_numpy(dtype=float)
+            if np.isfinite(values).any():
+                out[column[len(PLATE_COLUMN_PREFIX):-len(PLATE_COLUMN_SUFFIX)]] = values
+    return out
+
+
 def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_flight_s, find_touchdown=True,
                    out, events):
     time_s, total, axis, baseline, info, plates = _summed_plate(table, meta, cop_threshold_n=cop_threshold_n,
@@ -136,6 +161,7 @@ def process_forces(*, table, meta, contact_threshold_n, cop_threshold_n, min_fli
         # each plate's own landing: with a foot on each plate, what the lumped model cannot show
         summary["plate_landings"] = plate_forces.plate_landings(plates, touchdown_index=contact["touchdown_index"],
                                                                 threshold_n=contact_threshold_n)
+        frame = frame.assign(**plate_columns(plates, summary["plate_landings"]))
     files.write_csv(out, frame)
     files.write_json(events, summary)
 

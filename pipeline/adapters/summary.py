@@ -10,6 +10,7 @@ from pipeline import forces as plate_forces
 from pipeline import plausibility
 from pipeline.errors import InputError, warn
 from pipeline.adapters import files
+from pipeline.adapters import forces as forces_adapter
 from pipeline.landing_plot import landing_figure
 
 
@@ -30,7 +31,9 @@ def _grf_in_body_weights(frame, event, *, mass_kg, gravity, forward_lab):
     grf = plate_forces.force_table(plate, time_s=frame["time_s"].to_numpy(), vertical_axis=event["vertical_axis"],
                                    touchdown_s=event["touchdown_s"], body_mass_kg=mass_kg, forward=forward_lab,
                                    gravity_m_per_s2=gravity)
-    return grf.rename(columns={"time_s": "time_from_touchdown_s"})
+    plates = {f"{forces_adapter.PLATE_COLUMN_PREFIX}{name}{forces_adapter.PLATE_COLUMN_SUFFIX}": values
+              for name, values in forces_adapter.plate_series(frame).items()}
+    return grf.rename(columns={"time_s": "time_from_touchdown_s"}).assign(**plates)
 
 
 def landing_summary(*, trials, body_mass, forces, events, landing, table, grf, figure):
@@ -77,8 +80,9 @@ def landing_summary(*, trials, body_mass, forces, events, landing, table, grf, f
             angles_by_trial[trial] = files.read_csv(Path(kinematics[trial]).with_name("angles.csv"))
         rows.append(row)
     files.write_csv(table, pd.DataFrame(rows))
+    columns = list(dict.fromkeys(c for g in grf_by_trial.values() for c in g.columns))   # plates may differ by trial
     files.write_csv(grf, pd.concat([g.assign(trial=t) for t, g in grf_by_trial.items()], ignore_index=True)
-                    [["trial", *next(iter(grf_by_trial.values())).columns]])
+                    [["trial", *columns]])
     subject = Path(table).parent.name
     files.write_figure(figure, landing_figure(grf_by_trial, angles_by_trial,
                                               title=f"{subject}: landings (body mass {mass_kg:.1f} kg, {mass['source']})"))

@@ -130,10 +130,17 @@ def free_parameters(name: str, params, *, reach: dict | None = None) -> list[Fre
     if name == "two_feet":
         twins = [label for label in contacts if _twin(label) in set(contacts)]
         bound = next(p.high for p in two_feet.PARAMETERS if p.name == "heel_gap_m")
-        return [FreeParameter(f"{_twin(label)}.gap_m", 0.0,
+        gaps = [FreeParameter(f"{_twin(label)}.gap_m", 0.0,
                               bound if reach is None else max(min(bound, SECOND_FOOT_REACH * reach.get(label, 0.0)),
                                                               1e-4),
                               scale=LINEAR, stage="extension") for label in twins]
+        # the first foot's share of every pad, the second foot's the rest (opposed): the lumped pad stays whole
+        share = next(p for p in two_feet.PARAMETERS if p.name == "first_foot_share")
+        lumped = value(f"{twins[0]}.force_share") + value(f"{_twin(twins[0])}.force_share")
+        return gaps + [FreeParameter(f"{twins[0]}.force_share", share.low * lumped, share.high * lumped,
+                                     scale=LINEAR, stage="extension",
+                                     tied=tuple(f"{label}.force_share" for label in twins[1:]),
+                                     opposed=tuple(f"{_twin(label)}.force_share" for label in twins))]
     if name == "plate_dynamics":
         return [FreeParameter("force_plate.plate_response_time_s", 1.0 / (2 * math.pi * 1500), 1.06e-3, scale=LOG,
                               stage="extension"),
@@ -228,6 +235,19 @@ def unit_of(parameter: str) -> str:
     return next((unit for suffix, unit in UNIT_SUFFIXES if parameter.endswith(suffix)), "1")
 
 
+def _moved_with(p: FreeParameter, moved: float, params) -> dict:
+    """The values of ``p``'s address at ``moved`` and of the addresses that move with it (tied: the same
+    factor or offset; opposed: the opposite offset), as the engine moves them (pipeline.fit.engine)."""
+    x = float(parameter_value(params, p.address))
+    out = {p.address: moved}
+    for address in p.tied:
+        base = float(parameter_value(params, address))
+        out[address] = base * moved / x if p.scale == LOG else base + moved - x
+    for address in p.opposed:
+        out[address] = float(parameter_value(params, address)) - (moved - x)
+    return out
+
+
 def parameter_intervals(name: str, fit, uncertainty: dict, /, *, step: float = 1e-4) -> dict:
     """{parameter: {value, unit, low, high, refitted, identifiable}} of extension ``name`` in a refit.
 
@@ -251,7 +271,7 @@ def parameter_intervals(name: str, fit, uncertainty: dict, /, *, step: float = 1
     for j, p in enumerate(free):
         x = float(fit.values[p.address])
         moved = math.exp(math.log(x) + step) if p.scale == LOG else x + step
-        shifted = read_back(name, updated(params, values={p.address: moved}))
+        shifted = read_back(name, updated(params, values=_moved_with(p, moved, params)))
         for q, v in values.items():
             f = (lambda y: math.log(y)) if v > 0 else (lambda y: y)
             gradient[q][j] = (f(shifted[q]) - f(v)) / step

@@ -83,6 +83,26 @@ def held_out_metrics(params, trials, *, objective: Objective, rate_hz: float, sh
     return out
 
 
+def plate_rms_percent(params, trial, *, shift_s: float, rate_hz: float, span_s: float) -> dict | None:
+    """{plate: RMS error [% of the summed peak] of its foot's vertical GRF over 0-span_s} for a trial
+    with a foot on each of two plates (pipeline.fit.residuals.plate_residuals' pairing): a two-footed
+    model's own feet, a one-footed model's lumped force shared half and half (what the lumped
+    model says of each foot); None without two plates."""
+    if len(trial.plate_grf_y_n) != 2:
+        return None
+    result = simulate(params.with_initial(trial.initial), duration_s=span_s + 0.005, output_rate_hz=rate_hz)
+    columns = fit_columns(result)
+    feet = columns.get("foot_grf_y_n")
+    if feet is None:
+        feet = np.array([0.5 * columns["grf_y_n"]] * 2)
+    inside = (trial.time_s >= -1e-9) & (trial.time_s <= span_s + 1e-9)
+    out = {}
+    for foot, (plate, recorded) in zip(feet, trial.plate_grf_y_n.items()):
+        error = np.interp(trial.time_s[inside] + shift_s, columns["time_from_touchdown_s"], foot) - recorded[inside]
+        out[plate] = 100.0 * float(np.sqrt(np.mean(error ** 2))) / trial.peak_grf_n
+    return out
+
+
 def bic(params, trials, *, shifts: dict, noise_n: float, rate_hz: float, added: int, span_s: float) -> dict:
     """{"chi2", "n", "k_added", "bic"} on the fit trials' vertical GRF over 0-span_s."""
     rss, n = 0.0, 0

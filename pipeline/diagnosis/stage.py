@@ -18,13 +18,14 @@ out-of-sample improvement, which one landing cannot measure.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import math
 
 import numpy as np
 
 from model import simulate
+from model.parameters import parse_parameters
 from model.library import ENTRIES, candidates
 from pipeline.diagnosis import decide as decision
 from pipeline.diagnosis.candidates import parameter_intervals
@@ -35,10 +36,11 @@ from pipeline.diagnosis.finding import (bounds_sentence, finding, insufficient_f
 from pipeline.diagnosis.locate import ljung_box, locate
 from pipeline.diagnosis.noise import noise_estimates
 from pipeline.diagnosis.probe import probe
-from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_rms, refit
+from pipeline.diagnosis.select import bic, grf_errors_n, held_out_metrics, mean_rms, plate_rms_percent, refit
 from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import LOG, Objective, time_shift_parameters
+from pipeline.fit.stage import plates_ordered_as
 from pipeline.fit.staged import (StagedOptions, coupling_parameters, heel_first, own_pads, shift_only,
                                  torque_parameters, track_fields)
 from pipeline.fit.uncertainty import bootstrap
@@ -101,10 +103,13 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
     taking one line per engine iteration (None: silent)."""
     trials = list(trials)
     chosen = [t for t in trials if t.name in set(fit_trials)]
-    held_out = [t for t in trials if t.name not in set(fit_trials)]
     if not chosen:
         raise InputError(None, "fit_trials", f"one of the landing trials ({', '.join(t.name for t in trials)})",
                          list(fit_trials))
+    # feet on plates of their own keep their sides: the first fitted landing's first foot in every trial
+    trials = [plates_ordered_as(t, chosen[0]) for t in trials]
+    chosen = [t for t in trials if t.name in set(fit_trials)]
+    held_out = [t for t in trials if t.name not in set(fit_trials)]
     torque_free, torque_priors = torque_parameters(apriori, options)
     coupling_free, coupling_priors = coupling_parameters(apriori, [], options, own_pads=own_pads(chosen, options))
     free, priors = torque_free + coupling_free, torque_priors + coupling_priors
@@ -290,11 +295,15 @@ def refit_slot(context: Context, ranking: dict, /, *, slot: int, top: int = TOP_
 
 
 def refit_entry(context: Context, ranking: dict, name: str, /, *, values: dict | None = None,
-                progress=None) -> dict:
+                plate_weight: float | None = None, progress=None) -> dict:
     """Any library entry refitted the way a candidate is (a modeller's own try, or an entry not yet
     a candidate on this landing: model.library.NOT_YET_CANDIDATES), started at the score test's
     linearised size where it ranked the entry, else at ``values`` over the entry's defaults. Its
-    record is a slot's; with no calibrated threshold it is a measurement, not a verdict."""
+    record is a slot's; with no calibrated threshold it is a measurement, not a verdict.
+    ``plate_weight``: each foot's GRF against its own plate's in the refit's objective as well
+    (pipeline.fit.problem.Objective; None: the summed GRF only). Where the trials have a foot on
+    each of two plates the record's ``plates`` gives each foot's RMS error, the refit's and the
+    base's (its lumped force halved), fitted and held-out trials alike."""
     if name not in ENTRIES:
         raise InputError(None, "entry", f"a library entry, one of {sorted(ENTRIES)}", repr(name))
     if not ranking["held_out"]:
@@ -306,7 +315,30 @@ def refit_entry(context: Context, ranking: dict, name: str, /, *, values: dict |
         probes = {**probes, name: {"name": name, "values": chosen, "size_factor": 1.0}}
     if progress is not None:
         progress(f"entry {name}, started at " + ", ".join(f"{k} {v:.4g}" for k, v in probes[name]["values"].items()))
-    return {"slot": "entry", **_candidate(context, {**ranking, "ranked": list(probes.values())}, [name], progress)}
+    if plate_weight is not None:
+        context = replace(context, objective=replace(context.objective, plate_weight=float(plate_weight)))
+    record = _candidate(context, {**ranking, "ranked": list(probes.values())}, [name], progress)
+    return {"slot": "entry", **record, "plate_weight": plate_weight,
+            "plates": _plate_errors(context, parse_parameters(record["params"]), record)}
+
+
+def _plate_errors(context: Context, refitted, record: dict) -> dict | None:
+    """trial -> {"role", "refit": {plate: RMS %}, "base": {plate: RMS %}} over the span, for the trials
+    with a foot on each of two plates (select.plate_rms_percent); None when no trial has them."""
+    out = {}
+    for trial in context.fit_trials + context.held_out:
+        # the held-out trials' shifts as the refit's held-out metrics found them; a fit trial's, found
+        # the same way (the refit moves it within a plate sample, and does not return it)
+        shift = (record["trials"][trial.name]["shift_s"] if trial.name in record["trials"] else
+                 shift_only(refitted, trial, grf_windows=context.objective.grf_windows,
+                            grf_unit_fraction=context.objective.grf_unit_fraction))
+        refit_rms = plate_rms_percent(refitted, trial, shift_s=shift, rate_hz=context.rate_hz,
+                                      span_s=context.objective.end_s)
+        if refit_rms is not None:
+            out[trial.name] = {"role": "fit" if trial in context.fit_trials else "held_out", "refit": refit_rms,
+                               "base": plate_rms_percent(context.base, trial, shift_s=shift, rate_hz=context.rate_hz,
+                                                         span_s=context.objective.end_s)}
+    return out or None
 
 
 def explains(candidate: dict, ranking: dict, thresholds: dict) -> bool:

@@ -101,7 +101,7 @@ class _Problem:
             params = updated(params, values={p.address: p.start for p in self.free
                                              if p.start is not None and not p.is_time_shift})
             self.params = params
-        self.tied_start = {a: float(parameter_value(params, a)) for p in self.free for a in p.tied}
+        self.tied_start = {a: float(parameter_value(params, a)) for p in self.free for a in p.tied + p.opposed}
         by_address = {p.address: p for p in self.free}
         for prior in objective.priors:
             if prior.address not in by_address:
@@ -127,6 +127,8 @@ class _Problem:
                 base = self.tied_start[address]
                 out[address] = (base * value / self.start[p.address] if p.scale == LOG
                                 else base + value - self.start[p.address])
+            for address in p.opposed:
+                out[address] = self.tied_start[address] - (value - self.start[p.address])
         return out
 
     def model_values(self, u) -> dict:

@@ -36,8 +36,10 @@ class FreeParameter:
     reports (torque, coupling, heel_pad, nuisance); tied: further addresses
     that move with this one by the same factor (log) or offset (linear) from
     their own starting values (e.g. a coupling's transverse stiffness with
-    its axial one); start: the starting value (None: the parameter set's
-    value; 0 s for a time shift).
+    its axial one); opposed: addresses that move by the opposite offset
+    (linear scale only: two shares whose sum stays what it was, e.g. the two
+    feet's parts of one pad); start: the starting value (None: the parameter
+    set's value; 0 s for a time shift).
     """
 
     address: str
@@ -47,6 +49,7 @@ class FreeParameter:
     stage: str = ""
     tied: tuple = ()
     start: float | None = None
+    opposed: tuple = ()
 
     def __post_init__(self):
         if self.scale not in (LOG, LINEAR):
@@ -56,6 +59,8 @@ class FreeParameter:
                              f"[{self.lower}, {self.upper}]")
         if self.scale == LOG and self.lower <= 0:
             raise InputError(None, f"free parameter {self.address}: lower", "> 0 on a log scale", self.lower)
+        if self.opposed and self.scale != LINEAR:
+            raise InputError(None, f"free parameter {self.address}: opposed", "a linear scale", self.scale)
 
     @property
     def is_time_shift(self) -> bool:
@@ -120,7 +125,10 @@ class TrialData:
     Table 2 at 40 ms); sample_interval_s: the plate's sampling interval [s]
     (bounds the time shift); angle_track_time_s [s after touchdown] and
     angle_track_deg (segment name -> bone angle [deg] at those times): the
-    measured segment-angle trajectories after touchdown (empty: none).
+    measured segment-angle trajectories after touchdown (empty: none);
+    plate_grf_y_n: each loaded plate's own vertical force [N] at ``time_s``
+    (plate name -> array), when the feet landed on plates of their own
+    (empty: one plate, or plates not recorded apart).
     """
 
     name: str
@@ -132,6 +140,7 @@ class TrialData:
     sample_interval_s: float = 1.0 / 1200.0
     angle_track_time_s: np.ndarray = field(default_factory=lambda: np.zeros(0))
     angle_track_deg: Mapping = field(default_factory=dict)
+    plate_grf_y_n: Mapping = field(default_factory=dict)
 
     @property
     def peak_grf_n(self) -> float:
@@ -153,7 +162,10 @@ class Objective:
     measured) / tolerance / sqrt(samples of the segment), so a segment whose
     RMS error is one tolerance adds 1/2 to the cost, as one angle target
     missed by its tolerance (None: no trajectory target); priors: Prior
-    penalties. variant: the model variant simulated.
+    penalties. variant: the model variant simulated. plate_weight: each foot's
+    vertical GRF against its own plate's, for a two-footed model and a trial with
+    a foot on each of two plates, weighted so that 1 counts as much as the
+    summed GRF (None: no per-plate target).
     """
 
     grf_windows: tuple = ()
@@ -163,6 +175,7 @@ class Objective:
     variant: str = "wobbling"
     angle_track_tolerance_deg: float | None = None
     angle_track_end_s: float = 0.0
+    plate_weight: float | None = None
 
     @property
     def end_s(self) -> float:

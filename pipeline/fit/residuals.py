@@ -8,7 +8,12 @@ resolves of the impact (:func:`rate_weighted_windows`);
 (model - measured) / tolerance, wrapped to (-180, 180] deg first;
 ``track``: the bone segment angles' trajectories after touchdown (the
 recorded marker samples up to the objective's track end), the same
-difference / tolerance / sqrt(samples of the segment).
+difference / tolerance / sqrt(samples of the segment);
+``plates``: with a two-footed model (model/library/two_feet.py) and a trial
+whose feet landed on plates of their own, each foot's vertical GRF against
+its plate's, in the GRF windows and units, divided by sqrt(2 x samples) so
+that both feet missed by 1 % of the peak cost what the summed GRF missed by
+1 % does, times the objective's plate weight.
 
 The model's clock starts at the true contact, ``shift`` [s] before the
 recorded touchdown: recorded time t is model time t + shift.
@@ -21,6 +26,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from model.library import two_feet
 from model.results_table import ground_force_sums
 from pipeline.forces import IMPACT_SPAN_S, PEAK_SHORTFALL_LIMIT, rate_resolution
 
@@ -34,10 +40,25 @@ def fit_columns(result) -> dict:
     columns = {"time_from_touchdown_s": result.time_from_touchdown_s, "grf_y_n": ground_force_sums(result)[1]}
     for body in result.params.bodies:
         columns[f"angle_{body}_rad"] = result.angle(body)
+    feet = foot_forces(result)
+    if feet is not None:
+        columns["foot_grf_y_n"] = feet
     invalid = ~np.all(np.isfinite(result.states), axis=1)
     if invalid.any():
         columns = {k: (v if k == "time_from_touchdown_s" else np.where(invalid, np.nan, v)) for k, v in columns.items()}
     return columns
+
+
+def foot_forces(result) -> np.ndarray | None:
+    """The first and the second foot's vertical GRF [N] (2, samples) of a two-footed model (the
+    contacts' own forces: a plate-dynamics observer's recorded force is the sum's only), else None."""
+    contacts = [c for c in result.packed.components if c.ground_force is not None]
+    first, second = two_feet.feet([c.label for c in contacts])
+    if not second:
+        return None
+    names, outputs = result.packed.output_names, result.component_outputs
+    force = {c.label: outputs[:, names.index(c.ground_force[1])] for c in contacts}
+    return np.array([np.sum([force[label] for label in labels], axis=0) for labels in (first, second)])
 
 
 def wrap_deg(angle):
@@ -106,20 +127,36 @@ def rate_weighting_text(windows, /, *, sample_interval_s: float) -> str | None:
             f"(GRF windows {parts})")
 
 
-def grf_residuals(table, trial, *, shift_s: float, windows, unit_fraction: float = 0.01) -> np.ndarray:
-    model_t = np.asarray(table["time_from_touchdown_s"])
-    model_f = np.asarray(table["grf_y_n"])
-    peak = trial.peak_grf_n * unit_fraction
+def _windowed(model_t, pairs, trial, *, shift_s: float, windows, unit: float) -> np.ndarray:
+    """(model - recorded) / unit for each (model series, recorded series) pair, window by window,
+    times the window's weight / sqrt(pairs x samples in the window); PENALTY where not finite."""
     parts = []
     for start, end, weight in windows:
         inside = (trial.time_s >= start - 1e-9) & (trial.time_s <= end + 1e-9)
         n = int(inside.sum())
         if n == 0:
             continue
-        simulated = np.interp(trial.time_s[inside] + shift_s, model_t, model_f)
-        error = (simulated - trial.grf_y_n[inside]) / peak
-        parts.append(np.where(np.isfinite(error), error * weight / np.sqrt(n), PENALTY))
+        for model, recorded in pairs:
+            error = (np.interp(trial.time_s[inside] + shift_s, model_t, model) - recorded[inside]) / unit
+            parts.append(np.where(np.isfinite(error), error * weight / np.sqrt(len(pairs) * n), PENALTY))
     return np.concatenate(parts) if parts else np.zeros(0)
+
+
+def grf_residuals(table, trial, *, shift_s: float, windows, unit_fraction: float = 0.01) -> np.ndarray:
+    return _windowed(np.asarray(table["time_from_touchdown_s"]), [(np.asarray(table["grf_y_n"]), trial.grf_y_n)],
+                     trial, shift_s=shift_s, windows=windows, unit=trial.peak_grf_n * unit_fraction)
+
+
+def plate_residuals(table, trial, *, shift_s: float, windows, unit_fraction: float = 0.01,
+                    weight: float = 1.0) -> np.ndarray:
+    """Each foot's vertical GRF against its own plate's (the trial's plates in the feet's order,
+    pipeline.fit.stage.first_foot_first), window by window as :func:`grf_residuals`; empty when
+    the model has one foot or the trial lacks two plates."""
+    feet = table.get("foot_grf_y_n") if hasattr(table, "get") else None
+    if feet is None or len(trial.plate_grf_y_n) != 2:
+        return np.zeros(0)
+    return _windowed(np.asarray(table["time_from_touchdown_s"]), list(zip(feet, trial.plate_grf_y_n.values())),
+                     trial, shift_s=shift_s, windows=windows, unit=trial.peak_grf_n * unit_fraction / weight)
 
 
 def segment_angles_deg(table, params, at_s: float) -> dict:
@@ -173,7 +210,7 @@ def track_residuals(table, params, trial, *, shift_s: float, tolerance_deg: floa
 
 
 def trial_residuals(table, params, trial, *, shift_s: float, objective) -> dict:
-    """{"grf": array, "angles": array, "track": array} (a channel absent from the objective is empty)."""
+    """{"grf", "angles", "plates", "track": array} (a channel absent from the objective or the trial is empty)."""
     windows = rate_weighted_windows(objective.grf_windows, sample_interval_s=trial.sample_interval_s)
     out = {"grf": grf_residuals(table, trial, shift_s=shift_s, windows=windows,
                                 unit_fraction=objective.grf_unit_fraction)}
@@ -182,6 +219,10 @@ def trial_residuals(table, params, trial, *, shift_s: float, objective) -> dict:
                                            tolerance_deg=objective.angle_tolerance_deg)
     else:
         out["angles"] = np.zeros(0)
+    out["plates"] = np.zeros(0)
+    if objective.plate_weight is not None:
+        out["plates"] = plate_residuals(table, trial, shift_s=shift_s, windows=windows,
+                                        unit_fraction=objective.grf_unit_fraction, weight=objective.plate_weight)
     out["track"] = np.zeros(0)
     if objective.angle_track_tolerance_deg is not None:
         out["track"], _ = track_residuals(table, params, trial, shift_s=shift_s,

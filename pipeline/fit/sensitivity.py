@@ -47,7 +47,7 @@ def sensitivity_items(params, free, /) -> list[dict]:
         if p.is_time_shift:
             continue
         items.append({"address": p.address, "tied": tuple(p.tied), "kind": "fitted"})
-        taken.update((p.address, *p.tied))
+        taken.update((p.address, *p.tied, *p.opposed))
     for address in parameter_addresses(params):
         if address in taken or address in _NOT_PHYSICS or not address.endswith(_A_PRIORI_FIELDS):
             continue

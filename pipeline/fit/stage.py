@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 import pandas as pd
@@ -26,6 +26,7 @@ from pipeline.fit.staged import StagedOptions, shift_only, staged_fit
 from pipeline.fit.uncertainty import bootstrap
 
 GRF_SPAN_S = 0.100          # the seed's first 100 ms
+FIRST_FOOT_EARLY_S = 0.020  # two plates loaded within a sample: the first foot carries more over 0-20 ms
 
 
 @dataclass(frozen=True)
@@ -37,11 +38,13 @@ class FitOptions:
 
 
 def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_time_s: float,
-                  angle_track_deg=None) -> TrialData:
+                  angle_track_deg=None, plate_grf_n=None) -> TrialData:
     """A recorded landing as the engine takes it; refuses a GRF that does not
     cover 0-100 ms (InputError naming the field, for the adapter to attribute).
     angle_track_deg: landing_kinematics.json's ``angles_track_deg``
-    ({"time_from_touchdown_s": [...], segment: [...]}, None: no trajectories)."""
+    ({"time_from_touchdown_s": [...], segment: [...]}, None: no trajectories);
+    plate_grf_n: each loaded plate's vertical force [N] at ``time_s`` ({plate: array},
+    None: not recorded apart); kept only when exactly two plates took the load (a foot on each)."""
     time_s = np.asarray(time_s, dtype=float)
     grf_n = np.asarray(grf_n, dtype=float)
     after = time_s >= -1e-9
@@ -62,8 +65,48 @@ def landing_trial(name: str, /, *, initial, time_s, grf_n, angles_deg, angle_tim
                 raise InputError(None, f"trial {name}: angles_track_deg.{segment}",
                                  f"{track_time.size} angles, one per time_from_touchdown_s", values.size)
             track[segment] = values
+    plates = {}
+    if plate_grf_n and len(plate_grf_n) == 2:
+        for plate, values in plate_grf_n.items():
+            values = np.asarray(values, dtype=float)
+            if values.shape != time_s.shape:
+                raise InputError(None, f"trial {name}: plate {plate} vertical force",
+                                 f"{time_s.size} samples, one per time_from_touchdown_s", values.size)
+            plates[str(plate)] = np.nan_to_num(values[after])
+        plates = first_foot_first(time_s[after], plates)
     return TrialData(name, dict(initial), time_s[after], grf_n[after], angles, angle_time_s=float(angle_time_s),
-                     sample_interval_s=interval, angle_track_time_s=track_time, angle_track_deg=track)
+                     sample_interval_s=interval, angle_track_time_s=track_time, angle_track_deg=track,
+                     plate_grf_y_n=plates)
+
+
+def first_foot_first(time_s, plates: dict, /, *, threshold_n: float = settings.CONTACT_THRESHOLD_N,
+                     early_s: float = FIRST_FOOT_EARLY_S) -> dict:
+    """The two plates ordered as a two-footed model's feet (model/library/two_feet.py): its first
+    foot lands first and its second a gap later, so the first is the plate above ``threshold_n``
+    [N] first; within one sample of each other, the plate carrying more over the first ``early_s``
+    [s] (its impulse). The lumped model's feet have no side: this names which plate each stands for."""
+    names = list(plates)
+    time_s = np.asarray(time_s, dtype=float)
+    interval = float(np.median(np.diff(time_s)))
+    onset = {n: (time_s[np.argmax(plates[n] > threshold_n)] if (plates[n] > threshold_n).any() else np.inf)
+             for n in names}
+    early = time_s <= early_s + 1e-9
+    impulse = {n: float(np.sum(plates[n][early])) for n in names}
+    a, b = names
+    if abs(onset[a] - onset[b]) > interval * 1.001:
+        first = a if onset[a] < onset[b] else b
+    else:
+        first = a if impulse[a] >= impulse[b] else b
+    return {first: plates[first], **{n: plates[n] for n in names if n != first}}
+
+
+def plates_ordered_as(trial: TrialData, reference: TrialData) -> TrialData:
+    """``trial`` with its plates in ``reference``'s order when both have the same two plates: a foot
+    keeps its side from trial to trial, so the model's first foot stands for the plate that was first
+    in the fitted landing, whoever lands first in another."""
+    if len(trial.plate_grf_y_n) != 2 or set(trial.plate_grf_y_n) != set(reference.plate_grf_y_n):
+        return trial
+    return replace(trial, plate_grf_y_n={name: trial.plate_grf_y_n[name] for name in reference.plate_grf_y_n})
 
 
 def _stage_rows(staged) -> list[dict]:
@@ -97,7 +140,7 @@ def _parameter_table(params, staged, uncertainty, units) -> pd.DataFrame:
                      "sd": uncertainty["sd"][p.address], "relative_sd": uncertainty["relative_sd"][p.address],
                      "identifiable": p.address not in not_identifiable,
                      "at_bound": p.address in uncertainty["at_bound"], "stage": p.stage,
-                     "tied": " ".join(p.tied)})
+                     "tied": " ".join(p.tied + tuple(f"-{a}" for a in p.opposed))})
     return pd.DataFrame(rows)
 
 
