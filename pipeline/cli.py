@@ -36,6 +36,8 @@ def _fit_options(parser):
                         default=settings.FIT_ANGLE_TRACK_LANDINGS, help="fit.angle_track_landings")
     parser.add_argument("--own-pad-landings", choices=("forefoot", "always", "never"),
                         default=settings.FIT_OWN_PAD_LANDINGS, help="fit.own_pad_landings")
+    parser.add_argument("--activation-landings", choices=("forefoot", "always", "never"),
+                        default=settings.FIT_ACTIVATION_LANDINGS, help="fit.activation_landings")
     parser.add_argument("--angle-track-tolerance-deg", type=float, default=settings.FIT_ANGLE_TRACK_TOLERANCE_DEG,
                         help="fit.angle_track_tolerance_deg")
     parser.add_argument("--torque-bound-factor", type=float, default=settings.FIT_TORQUE_BOUND_FACTOR,

@@ -17,7 +17,7 @@ from model.files import read_parameter_file
 from pipeline.fit.engine import fit
 from pipeline.fit.loads import table5, variant_results
 from pipeline.fit.metrics import grf_metrics
-from pipeline.fit.problem import LINEAR, FreeParameter, Objective, TrialData
+from pipeline.fit.problem import LINEAR, FreeParameter, Objective, TrialData, time_shift_parameters
 from pipeline.errors import InputError
 from pipeline.fit.residuals import PENALTY, segment_angles_deg, track_residuals
 from pipeline.fit.sensitivity import late_peak_finding, one_at_a_time, sensitivity_items
@@ -398,3 +398,37 @@ def test_a_forefoot_landing_without_trajectories_is_fitted_with_a_warning(seed):
                         options=StagedOptions(max_rounds=1, max_evaluations=3, joint_refinement=False))
     assert staged.final.residuals["ff"]["track"].size == 0
     assert any("no angle trajectories to fit" in w and "rerun the kinematics stage" in w for w in staged.warnings)
+
+
+def test_an_active_landings_activation_comes_back(seed):
+    """fit.activation_landings: the torque generators' activation (one ramp, one pre-activated
+    fraction, tied across joints) is fitted from the library's torque_onset start (40 ms, 0.5) and
+    comes back from a landing whose truth has 25 ms and 0.3, the GRF noise at the plate's 20 N; the
+    option frees it for the landings it names, and the diagnosis does not test torque_onset then."""
+    from pipeline.diagnosis.stage import testable
+    from pipeline.fit.staged import fits_activation, torque_parameters, with_activation_start
+
+    start = with_activation_start(seed)
+    labels = [c.label for c in start.components if c.type_name == "torque_generator"]
+    assert all(c.activation_ramp_s == 0.04 and c.activation_at_touchdown == 0.5
+               for c in start.components if c.type_name == "torque_generator")
+    assert with_activation_start(start) is start                      # an activation it has is kept
+    free, _ = torque_parameters(start, StagedOptions(), activation=True)
+    activation = [p for p in free if "activation" in p.address]
+    assert [p.address for p in activation] == [f"{labels[0]}.activation_ramp_s", f"{labels[0]}.activation_at_touchdown"]
+    assert all(p.tied == tuple(f"{l}.{p.address.split('.', 1)[1]}" for l in labels[1:]) for p in activation)
+    truth = updated(start, values={f"{l}.{k}": v for l in labels
+                                   for k, v in (("activation_ramp_s", 0.025), ("activation_at_touchdown", 0.3))})
+    trial = recorded_trial(truth, seed)
+    result = fit(start, free=activation + time_shift_parameters([trial]), trials=[trial], max_evaluations=30,
+                 objective=Objective(grf_windows=((0.0, 0.05, 2.0), (0.05, 0.1, 1.0))))
+    # the bootstrap's sd over noise seeds 1-6: 0.1 ms and 0.002-0.004; about five of them
+    assert result.values[activation[0].address] == pytest.approx(0.025, abs=0.0005)     # s
+    assert result.values[activation[1].address] == pytest.approx(0.3, abs=0.015)
+    heel, forefoot = ({"first_contact": "heel"}, {"first_contact": "metatarsal_heads"})
+    on = StagedOptions(activation_landings="forefoot")
+    assert [fits_activation([TrialData("t", i, np.zeros(2), np.zeros(2))], on) for i in (heel, forefoot)] == [
+        False, True]
+    assert not fits_activation([TrialData("t", forefoot, np.zeros(2), np.zeros(2))], StagedOptions())
+    assert "torque_onset" in testable("forefoot", [])
+    assert "torque_onset" not in testable("forefoot", activation)

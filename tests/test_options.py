@@ -53,6 +53,7 @@ PATHS = {
     "fit.angle_track_landings": [(c, "angle_track_landings") for c in STAGED],
     "fit.angle_track_tolerance_deg": [(c, "angle_track_tolerance_deg") for c in STAGED],
     "fit.own_pad_landings": [(c, "own_pad_landings") for c in STAGED],
+    "fit.activation_landings": [(c, "activation_landings") for c in STAGED],
     "fit.torque_bound_factor": [(c, "torque_bound_factor") for c in STAGED],
     "fit.coupling_bound_factor": [(c, "coupling_bound_factor") for c in STAGED],
     "fit.pad_bound_factor": [(c, "pad_bound_factor") for c in STAGED],
@@ -74,7 +75,8 @@ CHANGED = {
     "simulate": {"variants": ["wobbling", "rigid"], "duration_s": 0.12, "output_rate_hz": 1000.0},
     "fit": {"fit_trial": {"S01": "drop02"}, "grf_windows": [[0.0, 0.04, 3.0], [0.04, 0.1, 1.0]],
             "grf_unit_fraction": 0.02, "angle_tolerance_deg": 1.5, "angle_track_landings": "always",
-            "angle_track_tolerance_deg": 3.0, "own_pad_landings": "always", "torque_bound_factor": 20.0,
+            "angle_track_tolerance_deg": 3.0, "own_pad_landings": "always", "activation_landings": "always",
+            "torque_bound_factor": 20.0,
             "coupling_bound_factor": 15.0, "pad_bound_factor": 30.0, "max_rounds": 2, "max_evaluations": 30,
             "bootstrap_replicates": 200, "random_seed": 7, "morris_trajectories": 4},
     "diagnosis": {"span_s": 0.18},
@@ -82,7 +84,8 @@ CHANGED = {
 # a third value for every fit.* option, as config/config.yaml would set it for the whole run
 CONFIG_FIT = {"fit_trial": {"S02": "drop02"}, "grf_windows": [[0.0, 0.03, 4.0], [0.03, 0.12, 1.0]],
               "grf_unit_fraction": 0.015, "angle_tolerance_deg": 2.0, "angle_track_landings": "never",
-              "angle_track_tolerance_deg": 2.5, "own_pad_landings": "forefoot", "torque_bound_factor": 40.0,
+              "angle_track_tolerance_deg": 2.5, "own_pad_landings": "forefoot", "activation_landings": "forefoot",
+              "torque_bound_factor": 40.0,
               "coupling_bound_factor": 12.0, "pad_bound_factor": 8.0, "max_rounds": 4, "max_evaluations": 25,
               "bootstrap_replicates": 300, "random_seed": 11, "morris_trajectories": 6}
 
@@ -118,7 +121,7 @@ def test_the_fit_functions_default_to_the_schema():
     staged, fit = StagedOptions(), FitOptions()
     for field in ("grf_unit_fraction", "angle_tolerance_deg", "torque_bound_factor", "coupling_bound_factor",
                   "pad_bound_factor", "max_rounds", "max_evaluations", "angle_track_landings",
-                  "angle_track_tolerance_deg", "own_pad_landings"):
+                  "angle_track_tolerance_deg", "own_pad_landings", "activation_landings"):
         assert getattr(staged, field) == settings.default("fit", field), field
     assert [list(w) for w in staged.grf_windows] == [list(w) for w in settings.default("fit", "grf_windows")]
     assert (fit.replicates, fit.seed, fit.morris_trajectories) == (
@@ -213,9 +216,9 @@ def test_the_report_prints_the_subjects_options_and_where_each_came_from(planned
 
 
 @pytest.mark.parametrize("where, expected", [
-    ("subject", "subject.yaml: options.fit.pad_bound_factr: expected one of the known keys (angle_tolerance_deg,"),
+    ("subject", "subject.yaml: options.fit.pad_bound_factr: expected one of the known keys (activation_landings,"),
     ("subject_section", "subject.yaml: options.fitt: expected one of the known keys (diagnosis, fit, forces,"),
-    ("config", "config.yaml: fit.pad_bound_factr: expected one of the known keys (angle_tolerance_deg,"),
+    ("config", "config.yaml: fit.pad_bound_factr: expected one of the known keys (activation_landings,"),
 ])
 def test_a_misspelt_option_is_one_line_naming_the_file_the_key_and_the_known_ones(tmp_path, where, expected):
     path, document = _copy_subject(tmp_path / "raw", "S01")

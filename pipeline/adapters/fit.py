@@ -69,12 +69,14 @@ def _units(provenance) -> dict:
 
 STAGED_OPTION_NAMES = ("grf_windows", "grf_unit_fraction", "angle_tolerance_deg", "torque_bound_factor",
                        "coupling_bound_factor", "pad_bound_factor", "max_rounds", "max_evaluations",
-                       "angle_track_landings", "angle_track_tolerance_deg", "own_pad_landings")
+                       "angle_track_landings", "angle_track_tolerance_deg", "own_pad_landings",
+                       "activation_landings")
 
 
 def staged_options(*, grf_windows, grf_unit_fraction, angle_tolerance_deg, torque_bound_factor,
                    coupling_bound_factor, pad_bound_factor, max_rounds, max_evaluations,
-                   angle_track_landings, angle_track_tolerance_deg, own_pad_landings) -> StagedOptions:
+                   angle_track_landings, angle_track_tolerance_deg, own_pad_landings,
+                   activation_landings) -> StagedOptions:
     """The staged fit's options from the command line's values (config keys fit.*; windows as a flat
     start_s end_s weight list): the fit stage and the diagnosis build them here, so both stages fit
     the same free parameters within the same bounds."""
@@ -87,7 +89,7 @@ def staged_options(*, grf_windows, grf_unit_fraction, angle_tolerance_deg, torqu
                          pad_bound_factor=pad_bound_factor, torque_bound_factor=torque_bound_factor,
                          max_rounds=max_rounds, max_evaluations=max_evaluations,
                          angle_track_landings=angle_track_landings, angle_track_tolerance_deg=angle_track_tolerance_deg,
-                         own_pad_landings=own_pad_landings)
+                         own_pad_landings=own_pad_landings, activation_landings=activation_landings)
 
 
 def staged_options_from_config(fit: dict) -> StagedOptions:

@@ -41,8 +41,8 @@ from pipeline.errors import InputError
 from pipeline.fit.engine import OUTPUT_OVERSAMPLING, fit
 from pipeline.fit.problem import LOG, Objective, time_shift_parameters
 from pipeline.fit.stage import plates_ordered_as
-from pipeline.fit.staged import (StagedOptions, coupling_parameters, heel_first, own_pads, shift_only,
-                                 torque_parameters, track_fields)
+from pipeline.fit.staged import (StagedOptions, coupling_parameters, fits_activation, heel_first, own_pads,
+                                 shift_only, torque_parameters, track_fields)
 from pipeline.fit.uncertainty import bootstrap
 
 # Refits: the three best-scoring extensions (docs/diagnosis.md: on the calibration suite the true
@@ -110,7 +110,7 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
     trials = [plates_ordered_as(t, chosen[0]) for t in trials]
     chosen = [t for t in trials if t.name in set(fit_trials)]
     held_out = [t for t in trials if t.name not in set(fit_trials)]
-    torque_free, torque_priors = torque_parameters(apriori, options)
+    torque_free, torque_priors = torque_parameters(apriori, options, activation=fits_activation(chosen, options))
     coupling_free, coupling_priors = coupling_parameters(apriori, [], options, own_pads=own_pads(chosen, options))
     free, priors = torque_free + coupling_free, torque_priors + coupling_priors
     has_angles = all(t.angles_deg for t in chosen)
@@ -136,6 +136,14 @@ def prepare(apriori, fitted, trials, /, *, fit_trials, quiet_n=None, options: St
     rate = OUTPUT_OVERSAMPLING / min(t.sample_interval_s for t in trials)
     return Context(apriori, base_fit.params, chosen, held_out, objective, free, list(priors), base_fit, shifts,
                    rate, quiet_n)
+
+
+def testable(landing: str, free: list) -> tuple:
+    """The library's candidates for ``landing`` less those the base already fits: torque_onset when
+    the fit frees the torque generators' activation (fit.activation_landings)."""
+    fitted = {p.address.split(".", 1)[1] for p in free}
+    return tuple(name for name in candidates(landing)
+                 if not (name == "torque_onset" and "activation_ramp_s" in fitted))
 
 
 def _series(record: dict) -> dict:
@@ -174,17 +182,18 @@ def rank(context: Context) -> dict:
     time, residual = grf_errors_n(c.base, first, shift_s=c.shifts[first.name], rate_hz=c.rate_hz,
                                   span_s=c.objective.end_s)
     landing = "heel" if all(heel_first(t) for t in c.fit_trials) else "forefoot"
+    tested = testable(landing, c.free)
     ranked = probe(c.base, c.fit_trials, base_residual=c.base_fit.residual_vector, jacobian=c.base_fit.jacobian,
                    shifts=c.shifts, objective=c.objective, n_priors=len(c.base_fit.residuals["_priors"]),
                    grf_residual_bw={"time_s": time, "residual": residual, "scale": float(np.ptp(first.grf_y_n))},
-                   extensions=candidates(landing), duration_s=c.objective.end_s + 2 * first.sample_interval_s,
+                   extensions=tested, duration_s=c.objective.end_s + 2 * first.sample_interval_s,
                    rate_hz=c.rate_hz)
     base_bic = bic(c.base, c.fit_trials, shifts=c.shifts, noise_n=noise["plate_noise_n"], rate_hz=c.rate_hz,
                    added=0, span_s=c.objective.end_s)
     out = {"noise": noise, "locations": locations, "ranked": ranked, "span_s": c.objective.end_s,
            "fit_trials": [t.name for t in c.fit_trials], "held_out": [t.name for t in c.held_out],
            "base_at_bounds": base_at_bounds(c.free, c.base_fit.values), "channels": channels(c.objective),
-           "landing": landing, "candidates": list(candidates(landing)),
+           "landing": landing, "candidates": list(tested),
            "generic": generic_gain(sets["fit"], sets["held_out"]) if sets["held_out"] else None}
     if not c.held_out:
         # one landing: the base has no held-out summary (None, so nothing can read in-sample numbers as

@@ -242,7 +242,7 @@ def fit_subject(params, /, *, trials, fit_trial: str, touchdown_angles_deg=None,
             "method": sens.__doc__.strip(), "late_peak": finding,
             "ranking_changes": sens.ranking_changes(sensitivity),
             "trial": fit_trial, "variant": "wobbling"},
-        "parameters": _parameter_table(params, staged, uncertainty, units or {}),
+        "parameters": _parameter_table(staged.start or params, staged, uncertainty, units or {}),
         "stages": _stage_rows(staged), "stop_reason": staged.stop_reason, "warnings": warnings,
         "seconds": seconds, "seed_metrics": SEED_METRICS,
     }

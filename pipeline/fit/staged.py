@@ -53,6 +53,16 @@ coupling starting values and the heel-pad values of the subject model.
    default: measured on forefoot-first nulls it raised the diagnosis's
    false positives, and on the embedded drop-jump subject the metatarsal
    constant ran to its bound (docs/fit.md, item 8).
+7. The torque generators' activation (our addition, off by default): a drop
+   jump lands on pre-activated muscles that are not at full strength at
+   touchdown. ``activation_landings`` "forefoot" (or "always") starts every
+   generator at the library's torque_onset defaults (half strength at
+   touchdown, full at 40 ms) where it has no activation, and stage 1 and the
+   joint step fit one ramp time and one pre-activated fraction for all
+   joints (ACTIVATION_RAMP_S, ACTIVATION_FRACTION), without a prior. Off by
+   default until the diagnosis benchmark's forefoot nulls have measured it
+   (docs/fit.md, item 9). The diagnosis then does not test torque_onset: its
+   base has it.
 """
 from __future__ import annotations
 
@@ -61,7 +71,8 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from model import parameter_value
+from model import parameter_value, parse_parameters
+from model.library import ENTRIES
 from pipeline import settings
 from pipeline.errors import InputError
 from pipeline.fit.engine import fit
@@ -90,6 +101,7 @@ class StagedOptions:
     angle_track_tolerance_deg: float = settings.FIT_ANGLE_TRACK_TOLERANCE_DEG
     angle_track_landings: str = settings.FIT_ANGLE_TRACK_LANDINGS     # forefoot, always or never
     own_pad_landings: str = settings.FIT_OWN_PAD_LANDINGS             # forefoot, always or never
+    activation_landings: str = settings.FIT_ACTIVATION_LANDINGS       # forefoot, always or never
 
 
 TRACK_LANDINGS = ("forefoot", "always", "never")
@@ -126,6 +138,7 @@ class StagedFit:
     warnings: list = field(default_factory=list)
     priors: list = field(default_factory=list)     # the Prior objects of the final FitResult
     best_round: int = 0                            # index into rounds of the round kept
+    start: object = None                           # the parameters the fit started from (None: the a-priori)
 
     @property
     def coupling(self):
@@ -143,7 +156,30 @@ def _log_or_linear(address, start, factor, stage, tied=()):
     return None
 
 
-def torque_parameters(params, options: StagedOptions):
+# the activation's free range when fitted (item 7): the library's torque_onset bounds, its ramp from
+# 5 ms (a ramp of 0 is no ramp at all, a step the fit could not move away from smoothly)
+ACTIVATION_RAMP_S = (0.005, 0.1)
+ACTIVATION_FRACTION = (0.0, 1.0)
+
+
+def fits_activation(trials, options: StagedOptions) -> bool:
+    """Whether fitting ``trials`` frees the torque generators' activation (module docstring, item 7)."""
+    return _applies(options.activation_landings, trials, key="activation_landings")
+
+
+def with_activation_start(params):
+    """``params`` with every torque generator's activation at the library's torque_onset defaults
+    where it has none (a ramp of 0): the start of a fit that frees it."""
+    generators = [c for c in params.components if c.type_name == "torque_generator"]
+    if not generators or any(c.activation_ramp_s > 0 for c in generators):
+        return params
+    return parse_parameters(ENTRIES["torque_onset"].apply(params.to_mapping()))
+
+
+def torque_parameters(params, options: StagedOptions, *, activation: bool = False):
+    """Stage 1's free parameters and priors: each generator's stiffness, damping and initial torque;
+    with ``activation``, also one activation ramp and one pre-activated fraction for every generator
+    (tied: the data of one landing do not tell joints' activations apart), with no prior."""
     free, priors = [], []
     for c in params.components:
         if c.type_name != "torque_generator":
@@ -161,6 +197,12 @@ def torque_parameters(params, options: StagedOptions):
         free.append(FreeParameter(address, min(-bound, start - 1.0), max(bound, start + 1.0), scale=LINEAR,
                                   stage="torque"))
         priors.append(Prior(address, 0.0, options.initial_torque_prior_sd_n_m))
+    labels = [c.label for c in params.components if c.type_name == "torque_generator"]
+    if activation and labels:
+        for key, (low, high) in (("activation_ramp_s", ACTIVATION_RAMP_S),
+                                 ("activation_at_touchdown", ACTIVATION_FRACTION)):
+            free.append(FreeParameter(f"{labels[0]}.{key}", low, high, scale=LINEAR, stage="torque",
+                                      tied=tuple(f"{label}.{key}" for label in labels[1:])))
     return free, priors
 
 
@@ -225,8 +267,13 @@ def staged_fit(params, /, *, fit_trial, options: StagedOptions = StagedOptions()
     if not fit_trial.angles_deg:
         out.warnings.append(f"trial {fit_trial.name}: no measured angles at {fit_trial.angle_time_s * 1000:.0f} ms, "
                             "torque generators kept at their starting values")
+    activation = fits_activation([fit_trial], options)
+    if activation:
+        params = with_activation_start(params)
+        out.params = out.start = params
+        say(f"trial {fit_trial.name} is not heel-first: the torque generators' activation is fitted too")
     # bounds and priors from the starting (a-priori) values, the same in every stage and round
-    torque_free, torque_priors = torque_parameters(params, options)
+    torque_free, torque_priors = torque_parameters(params, options, activation=activation)
     coupling_free, coupling_priors = coupling_parameters(params, [], options,    # the shift: below
                                                          own_pads=own_pads([fit_trial], options))
     track = track_fields([fit_trial], options, end_s=max(end for _, end, _ in options.grf_windows))

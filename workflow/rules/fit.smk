@@ -25,7 +25,7 @@ def staged_fit_args(subject):
             f" --angle-tolerance-deg {fit['angle_tolerance_deg']} --torque-bound-factor {fit['torque_bound_factor']}"
             f" --angle-track-landings {fit['angle_track_landings']}"
             f" --angle-track-tolerance-deg {fit['angle_track_tolerance_deg']}"
-            f" --own-pad-landings {fit['own_pad_landings']}"
+            f" --own-pad-landings {fit['own_pad_landings']} --activation-landings {fit['activation_landings']}"
             f" --coupling-bound-factor {fit['coupling_bound_factor']} --pad-bound-factor {fit['pad_bound_factor']}"
             f" --max-rounds {fit['max_rounds']} --max-evaluations {fit['max_evaluations']}")
 

@@ -124,6 +124,8 @@ properties:
                              description: "which landings also fit the bone angles' trajectories over the GRF span: forefoot (those not heel-first: the GRF alone does not say when the heel comes down), always or never"}
       own_pad_landings: {type: string, enum: [forefoot, always, never], default: never,
                          description: "which landings fit the metatarsal pad's a and c on their own, not tied to the heel pad's: never (the seed's one law for both pads), forefoot (those not heel-first), always. The diagnosis thresholds are calibrated with the default (docs/fit.md)"}
+      activation_landings: {type: string, enum: [forefoot, always, never], default: never,
+                            description: "which landings fit the torque generators' activation (a pre-activated fraction at touchdown and the time to full strength, one pair for every joint): never (the seed's torques at full strength from touchdown), forefoot (those not heel-first: active landings), always. The diagnosis thresholds are calibrated with the default (docs/fit.md)"}
       angle_track_tolerance_deg: {type: number, exclusiveMinimum: 0, default: 1.0,
                                   description: "a bone segment's trajectory RMS error [deg] that costs as much as one angle missed by its tolerance at 40 ms (the seed's 1 deg criterion, held along the trajectory)"}
       torque_bound_factor: {type: number, exclusiveMinimum: 1, default: 10.0,
