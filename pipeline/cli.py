@@ -246,6 +246,8 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--plate-weight", type=float, default=None, metavar="W",
                    help="also fit each foot's vertical GRF to its own plate's, weighted W against the summed "
                         "GRF (a two-footed entry, feet on plates of their own; default: the summed GRF only)")
+    p.add_argument("--only-with-plates", action="store_true",
+                   help="write a 'skipped' record at once unless a trial has a foot on each of two plates")
     p.add_argument("--out", required=True)
     p.add_argument("--params-out", required=True, help="the refitted parameter set")
     p = commands.add_parser("diagnose-pair", help="diagnosis job 3: refit the best two together when needed")

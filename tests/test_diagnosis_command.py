@@ -172,6 +172,13 @@ def test_an_entry_refitted_by_hand_is_the_slot_refit_and_bad_values_are_one_line
     record = json.loads(out.read_text())
     assert record["names"] == ["two_feet"] and set(record["extension_parameters"]["two_feet"]) == {
         "heel_gap_m", "forefoot_gap_fraction", "first_foot_share"}
+    # the workflow's plates slot: a subject with one plate gets its skipped record at once
+    result = subprocess.run(_entry_command(folder, "--entry", "two_feet", "--plate-weight", "1", "--only-with-plates",
+                                           "--out", str(out), "--params-out", str(tmp_path / "entry.yaml")),
+                            capture_output=True, text=True, cwd=REPO)
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert json.loads(out.read_text()) == {"slot": "entry", "skipped": "no trial has a foot on each of two plates "
+                                                                       "(landing_grf.csv: plate_<name>_vertical_n)"}
     for extra, message in ((("--entry", "two_feet", "--values", "heel_gap_m=0.5"),
                             r"^error: command line: --entry two_feet --values: two_feet\.heel_gap_m: expected a value "
                             r"from 0 to 0\.03"),

@@ -203,3 +203,19 @@ def test_a_declared_folder_lists_its_files(tmp_path):
     assert [p.name for p in declared.listed("fit/simulation", ".csv")] == ["drop01_rigid.csv", "drop01_wobbling.csv"]
     undeclared = _Folder(tmp_path, [tmp_path / "fit" / "fit.json"])
     assert undeclared.listed("fit/simulation", ".csv") == []
+
+
+def test_the_two_feet_measurement_reads_as_what_it_is():
+    """diagnosis/plates.json in the report: a row per trial and plate, the base's halved error beside the
+    two feet's, the first foot's share with its interval, the summed change, and no verdict."""
+    from pipeline.report.missing import plate_rows, plates_sentence
+
+    record = {"rms_percent": 6.0, "reduction": 0.25,
+              "extension_parameters": {"two_feet": {"first_foot_share": {"value": 0.3, "low": 0.2, "high": 0.4}}},
+              "plates": {"DJ1": {"role": "fit", "refit": {"L": 2.0, "R": 2.5}, "base": {"L": 4.0, "R": 5.0}},
+                         "DJ2": {"role": "held_out", "refit": {"L": 3.0, "R": 3.5}, "base": {"L": 6.0, "R": 7.0}}}}
+    assert plate_rows(record) == [["DJ1", "fit", "L", "4.00", "2.00"], ["DJ1", "fit", "R", "5.00", "2.50"],
+                                  ["DJ2", "held-out", "L", "6.00", "3.00"], ["DJ2", "held-out", "R", "7.00", "3.50"]]
+    sentence = plates_sentence(record)
+    assert "plate L" in sentence and "0.30 of the pads (95 % interval 0.20-0.40)" in sentence
+    assert "from 8.00 % to 6.00 %" in sentence and "not a verdict" in sentence

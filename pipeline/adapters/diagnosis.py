@@ -17,6 +17,7 @@ from model.files import read_parameter_file
 from model.library import ENTRIES
 from pipeline import bodymass, settings
 from pipeline.adapters import files
+from pipeline.adapters.forces import plate_series
 from pipeline.adapters.fit import STAGED_OPTION_NAMES, staged_options
 from pipeline.diagnosis import stage
 from pipeline.diagnosis.figures import before_after_figure
@@ -187,9 +188,19 @@ def diagnose_refit(*, base, ranking, slot, out, params_out, **inputs):
     files.write_yaml(params_out, record.get("params") or {}, header=HEADER)
 
 
-def diagnose_entry(*, base, ranking, entry, values, out, params_out, plate_weight=None, **inputs):
-    """One library entry of the user's choice refitted as a candidate (stage.refit_entry)."""
+NO_PLATES = "no trial has a foot on each of two plates (landing_grf.csv: plate_<name>_vertical_n)"
+
+
+def diagnose_entry(*, base, ranking, entry, values, out, params_out, plate_weight=None, only_with_plates=False,
+                   **inputs):
+    """One library entry of the user's choice refitted as a candidate (stage.refit_entry); with
+    ``only_with_plates``, a skipped record unless a trial has a foot on each of two plates."""
     ranked = files.read_json(ranking)
+    if only_with_plates and not _has_two_plates(inputs["grf"], inputs["trials"]):
+        files.write_json(out, {"slot": "entry", "skipped": NO_PLATES})
+        files.write_yaml(params_out, {}, header=HEADER)
+        print(f"{entry}: skipped: {NO_PLATES}")
+        return
     chosen = {}
     for item in values or []:
         key, sep, number = item.partition("=")
@@ -221,6 +232,12 @@ def diagnose_entry(*, base, ranking, entry, values, out, params_out, plate_weigh
                   "the summed peak: " + ", ".join(f"{plate} {errors['base'][plate]:.2f} -> {value:.2f}"
                                                   for plate, value in errors["refit"].items())
                   + " (base: the lumped force halved)")
+
+
+def _has_two_plates(grf, trials) -> bool:
+    table = files.read_csv(grf)
+    return any(len(plate_series(rows)) == 2 for name, rows in table.groupby(table["trial"].astype(str))
+               if name in set(trials))
 
 
 def diagnose_pair(*, base, ranking, singles, calibration, out, params_out, **inputs):

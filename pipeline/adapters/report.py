@@ -135,7 +135,8 @@ def load_subject_data(subject_yaml, processed_dir, inputs=None) -> SubjectData:
         softtissue={k: v for k, v in softtissue.items() if v is not None},
         softtissue_spectra={k: v for k, v in spectra.items() if v is not None},
         model_provenance=folder.json("model/provenance.json"), filmstrip=_filmstrip(folder), fit=_fit(folder),
-        diagnosis=folder.json("diagnosis.json"), diagnosis_figure=_rgb(folder.path("diagnosis/before_after.png")))
+        diagnosis=folder.json("diagnosis.json"), diagnosis_figure=_rgb(folder.path("diagnosis/before_after.png")),
+        diagnosis_plates=folder.json("diagnosis/plates.json"))
 
 
 def _run_info(config_json, git_commit, config_sources_json=None) -> RunInfo:

@@ -94,6 +94,7 @@ class SubjectData:
     fit: Fit | None = None
     diagnosis: dict | None = None                    # diagnosis.json
     diagnosis_figure: np.ndarray | None = None       # diagnosis/before_after.png, RGB
+    diagnosis_plates: dict | None = None             # diagnosis/plates.json (two feet, each against its plate)
 
     def trials_with_role(self, *roles) -> list:
         return [t for t in self.trials.values() if t.role in roles]

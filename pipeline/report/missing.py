@@ -128,12 +128,48 @@ def add(doc, subject: SubjectData, run, absent: list) -> list:
                    "name the physics the model leaves out, add it and refit (see docs/diagnosis.md).")
     else:
         _diagnosis(doc, diagnosis, subject.diagnosis_figure)
+        if subject.diagnosis_plates and subject.diagnosis_plates.get("plates"):
+            _plates(doc, subject.diagnosis_plates)
     doc.heading("Not available in this report")
     if absent:
         doc.bullets(absent, size_pt=7.5)
     else:
         doc.paragraph("Every section above has its inputs.")
     return []
+
+
+def plate_rows(record: dict) -> list:
+    """One row per trial and plate of a two-feet refit fitted to each plate (diagnosis/plates.json)."""
+    rows = []
+    for trial, errors in record["plates"].items():
+        for plate, after in errors["refit"].items():
+            rows.append([trial, errors["role"].replace("_", "-"), plate, fmt.num(errors["base"][plate], 2),
+                         fmt.num(after, 2)])
+    return rows
+
+
+def plates_sentence(record: dict) -> str:
+    """What the two-feet refit says, in one paragraph: the split it found and the summed force's change."""
+    share = (record.get("extension_parameters") or {}).get("two_feet", {}).get("first_foot_share", {})
+    interval = (f" (95 % interval {share['low']:.2f}-{share['high']:.2f})"
+                if share.get("low") is not None and share.get("high") is not None else "")
+    after = record["rms_percent"]
+    before = after / (1.0 - record["reduction"]) if record["reduction"] < 1.0 else float("nan")
+    first = next(iter(next(iter(record["plates"].values()))["refit"]))
+    return (f"The feet landed on plates of their own, so the model was also refitted as two feet (the library's "
+            f"two_feet: the pads split between the feet, the second foot's soles a gap higher), each foot against "
+            f"its own plate. The first foot (plate {first}, the one loaded first in the fitted landing) keeps a "
+            f"share of {share.get('value', float('nan')):.2f} of the pads{interval}. The held-out summed GRF goes "
+            f"from {before:.2f} % to {after:.2f} % RMS of the peak over the diagnosis span. This is a measurement, "
+            "not a verdict: no threshold was calibrated for it, and the legs stay one lumped leg.")
+
+
+def _plates(doc, record: dict) -> None:
+    doc.paragraph(plates_sentence(record), size_pt=7.5)
+    doc.table(["trial", "role", "plate", "base: lumped force halved (% of peak)", "two feet (% of peak)"],
+              plate_rows(record), title="Each foot against its own plate: RMS error over the diagnosis span",
+              size_pt=6.5, note="Percent of the trial's summed peak vertical GRF. The base has one foot: its force "
+                                "is read as half on each plate.")
 
 
 def _diagnosis(doc, diagnosis: dict, figure) -> None:

@@ -26,7 +26,7 @@ def diagnosis_outputs(subject):
         return []
     return ["diagnosis.json", "diagnosis/before_after.png", "diagnosis/ranking.json", "diagnosis/base.yaml"] + [
         f"diagnosis/refit_{k}.{ext}" for k in range(1, DIAGNOSIS_SLOTS + 1) for ext in ("json", "yaml")] + [
-        "diagnosis/pair.json", "diagnosis/pair.yaml"]
+        "diagnosis/pair.json", "diagnosis/pair.yaml", "diagnosis/plates.json", "diagnosis/plates.yaml"]
 
 
 def diagnosis_inputs(w):
@@ -79,6 +79,29 @@ rule diagnosis_refit:
     shell:
         "{PY} diagnose-refit " + DIAGNOSIS_ARGS + " --base {input.base} --ranking {input.ranking}"
         " --slot {params.index} --out {output.record} --params-out {output.params} 2>&1 | tee {log}"
+
+
+rule diagnosis_plates:
+    """Two feet, each against its own plate (a measurement beside the verdict, no threshold: the
+    library's two_feet has none); a 'skipped' record at once where no trial has a foot on each of
+    two plates."""
+    input:
+        unpack(diagnosis_inputs),
+        base=OUT / "{subject}/diagnosis/base.yaml",
+        ranking=OUT / "{subject}/diagnosis/ranking.json",
+    output:
+        record=OUT / "{subject}/diagnosis/plates.json",
+        params=OUT / "{subject}/diagnosis/plates.yaml",
+    params:
+        trials=lambda w: fit_trials(w.subject),
+        span=lambda w: options(w.subject)["diagnosis"]["span_s"],
+        staged=lambda w: staged_fit_args(w.subject),
+    log:
+        OUT / "{subject}/logs/diagnosis_plates.log",
+    shell:
+        "{PY} diagnose-entry " + DIAGNOSIS_ARGS + " --base {input.base} --ranking {input.ranking}"
+        " --entry two_feet --plate-weight 1 --only-with-plates --out {output.record}"
+        " --params-out {output.params} 2>&1 | tee {log}"
 
 
 rule diagnosis_pair:
