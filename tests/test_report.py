@@ -218,4 +218,6 @@ def test_the_two_feet_measurement_reads_as_what_it_is():
                                   ["DJ2", "held-out", "L", "6.00", "3.00"], ["DJ2", "held-out", "R", "7.00", "3.50"]]
     sentence = plates_sentence(record)
     assert "plate L" in sentence and "0.30 of the pads (95 % interval 0.20-0.40)" in sentence
-    assert "from 8.00 % to 6.00 %" in sentence and "not a verdict" in sentence
+    assert "from 8.00 % to 6.00 %" in sentence and "not a verdict" in sentence and "bound" not in sentence
+    record["extension_parameters"]["two_feet"]["first_foot_share"]["value"] = 0.2
+    assert "at a bound of its range 0.2-0.8" in plates_sentence(record)

@@ -4,6 +4,7 @@ calibrated threshold, the held-out fit before and after, the figure), and every
 piece of this report that could not be filled, in one list."""
 from __future__ import annotations
 
+from model.library import two_feet
 from pipeline.diagnosis.decide import reduction_thresholds, threshold_of
 from pipeline.report import fmt
 from pipeline.report.data import SubjectData
@@ -153,6 +154,10 @@ def plates_sentence(record: dict) -> str:
     share = (record.get("extension_parameters") or {}).get("two_feet", {}).get("first_foot_share", {})
     interval = (f" (95 % interval {share['low']:.2f}-{share['high']:.2f})"
                 if share.get("low") is not None and share.get("high") is not None else "")
+    bounds = next(p for p in two_feet.PARAMETERS if p.name == "first_foot_share")
+    value = share.get("value", float("nan"))
+    if min(abs(value - bounds.low), abs(value - bounds.high)) < 1e-3:
+        interval += f", at a bound of its range {bounds.low:g}-{bounds.high:g}: the data would take it further"
     after = record["rms_percent"]
     before = after / (1.0 - record["reduction"]) if record["reduction"] < 1.0 else float("nan")
     first = next(iter(next(iter(record["plates"].values()))["refit"]))
